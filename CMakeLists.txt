@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(catena VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CATENA_BUILD_TESTS "Build the test suite" ON)
+option(CATENA_BUILD_BENCH "Build the benchmarks" ON)
+
+include(cmake/CatenaOptions.cmake)
+include(cmake/CatenaDependencies.cmake)
+
+# One library target per folder; each folder exposes include/catena/<folder>/.
+add_subdirectory(interval)
+foreach(dir robots solvers workspace verify)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(apps)
+if(CATENA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CATENA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# The catena command: one file per subcommand (cmd_*.cpp), each registering itself.
+file(GLOB CATENA_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(catena main.cpp command.cpp ${CATENA_COMMANDS})
+target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json)
+foreach(lib robots solvers workspace verify)
+  if(TARGET catena::${lib})
+    target_link_libraries(catena PRIVATE catena::${lib})
+  endif()
+endforeach()

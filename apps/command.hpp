@@ -1,0 +1,42 @@
+// The registry of catena subcommands and what they share: errors, atomic output, progress.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace catena::app {
+
+// Bad input of any kind: main prints "catena: error: <what>" on one line and exits with 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A subcommand: its name, one line of help, and a setup that declares its options on `sub`
+// and returns the action to run once they are parsed (the action returns the exit code).
+struct Command {
+  std::string name;
+  std::string help;
+  std::function<std::function<int()>(CLI::App& sub)> setup;
+};
+
+// Called from a static initialiser in each cmd_*.cpp.
+bool register_command(Command c);
+const std::vector<Command>& commands();
+
+// Options every command has.
+struct Global {
+  bool quiet = false;
+};
+Global& global();
+
+// Writes `content` to `path` through a temporary file in the same folder and a rename, so that
+// a failed run never leaves a half-written file behind.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// Progress on stderr ("[stage] count/total"), silent with --quiet.
+void progress(const std::string& stage, const std::string& message);
+
+}  // namespace catena::app
