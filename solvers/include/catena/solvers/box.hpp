@@ -1,0 +1,167 @@
+// Boxes and enclosures of a system over a box, in any interval scalar I.
+//
+// Everything here is written against the free functions every interval type of catena provides
+// (Interval now, MpfrInterval for verify/): arithmetic, I(double), mid, rad, mag, hull, intersect,
+// interior, is_empty(). Matrices are plain arrays so that no Eigen traits are needed for I.
+#pragma once
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "catena/interval/interval.hpp"
+#include "catena/interval/jacobian.hpp"
+
+namespace catena {
+
+template <class I, int N>
+using Box = std::array<I, N>;
+template <class I, int M, int N>
+using IMat = std::array<std::array<I, N>, M>;
+
+// F(X) and an enclosure of its Jacobian over X (forward mode, Dual<I, N>).
+template <class I, System S>
+void enclose_with_jacobian(const S& sys, const Box<I, S::N>& X, Box<I, S::M>& f,
+                           IMat<I, S::M, S::N>& J) {
+  using D = Dual<I, S::N>;
+  std::array<D, S::N> xd;
+  for (int k = 0; k < S::N; ++k) xd[k] = D::variable(X[k], k);
+  std::array<D, S::M> fd;
+  sys(xd, fd);
+  for (int i = 0; i < S::M; ++i) {
+    f[i] = fd[i].a;
+    for (int k = 0; k < S::N; ++k) J[i][k] = fd[i].v[k];
+  }
+}
+
+template <class I, System S>
+Box<I, S::M> enclose(const S& sys, const Box<I, S::N>& X) {
+  Box<I, S::M> f;
+  sys(X, f);
+  return f;
+}
+
+template <class I, std::size_t N>
+Box<I, int(N)> point_box(const std::array<double, N>& x) {
+  Box<I, int(N)> X;
+  for (std::size_t k = 0; k < N; ++k) X[k] = I(x[k]);
+  return X;
+}
+
+template <class I, std::size_t N>
+std::array<double, N> midpoint(const std::array<I, N>& X) {
+  std::array<double, N> x;
+  for (std::size_t k = 0; k < N; ++k) x[k] = static_cast<double>(mid(X[k]));
+  return x;
+}
+
+// A usable enclosure: every component non-empty and bounded.
+template <class I, std::size_t N>
+bool bounded(const std::array<I, N>& X) {
+  for (const I& x : X)
+    if (x.is_empty() || !std::isfinite(static_cast<double>(mag(x)))) return false;
+  return true;
+}
+
+template <class I, std::size_t N>
+bool subset(const std::array<I, N>& A, const std::array<I, N>& B) {
+  for (std::size_t k = 0; k < N; ++k)
+    if (!subset(A[k], B[k])) return false;
+  return true;
+}
+
+template <class I, std::size_t N>
+bool overlap(const std::array<I, N>& A, const std::array<I, N>& B) {
+  for (std::size_t k = 0; k < N; ++k)
+    if (intersect(A[k], B[k]).is_empty()) return false;
+  return true;
+}
+
+template <class I, std::size_t N>
+double max_width(const std::array<I, N>& X) {
+  double w = 0.0;
+  for (const I& x : X) w = std::max(w, 2.0 * static_cast<double>(rad(x)));
+  return w;
+}
+
+// Infinity norm of an interval matrix, rounded up.
+template <class I, std::size_t M, std::size_t N>
+double norm_inf_upper(const std::array<std::array<I, N>, M>& A) {
+  double best = 0.0;
+  for (std::size_t i = 0; i < M; ++i) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < N; ++j) s = rounding::add_up(s, static_cast<double>(mag(A[i][j])));
+    best = std::max(best, s);
+  }
+  return best;
+}
+
+// An approximate inverse of a double matrix, or nothing when it is numerically singular.
+template <int N>
+std::optional<Eigen::Matrix<double, N, N>> approximate_inverse(const Eigen::Matrix<double, N, N>& A) {
+  if (!A.allFinite()) return std::nullopt;
+  Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(A);
+  if (!lu.isInvertible() || lu.rcond() < 1e-15) return std::nullopt;
+  Eigen::Matrix<double, N, N> Y = lu.inverse();
+  if (!Y.allFinite()) return std::nullopt;
+  return Y;
+}
+
+// Y F and I - Y A for a double Y and interval F, A: the preconditioned quantities of Krawczyk.
+template <class I, std::size_t N>
+std::array<I, N> times(const Eigen::Matrix<double, int(N), int(N)>& Y, const std::array<I, N>& v) {
+  std::array<I, N> r;
+  for (int i = 0; i < int(N); ++i) {
+    I s(0.0);
+    for (int j = 0; j < int(N); ++j) s += I(Y(i, j)) * v[j];
+    r[i] = s;
+  }
+  return r;
+}
+template <class I, std::size_t N>
+std::array<std::array<I, N>, N> identity_minus(const Eigen::Matrix<double, int(N), int(N)>& Y,
+                                               const std::array<std::array<I, N>, N>& A) {
+  std::array<std::array<I, N>, N> C;
+  for (int i = 0; i < int(N); ++i)
+    for (int k = 0; k < int(N); ++k) {
+      I s(i == k ? 1.0 : 0.0);
+      for (int j = 0; j < int(N); ++j) s -= I(Y(i, j)) * A[j][k];
+      C[i][k] = s;
+    }
+  return C;
+}
+template <class I, std::size_t N>
+std::array<std::array<I, N>, N> times(const Eigen::Matrix<double, int(N), int(N)>& Y,
+                                      const std::array<std::array<I, N>, N>& A) {
+  std::array<std::array<I, N>, N> C;
+  for (int i = 0; i < int(N); ++i)
+    for (int k = 0; k < int(N); ++k) {
+      I s(0.0);
+      for (int j = 0; j < int(N); ++j) s += I(Y(i, j)) * A[j][k];
+      C[i][k] = s;
+    }
+  return C;
+}
+template <class I, std::size_t N>
+std::array<I, N> times(const std::array<std::array<I, N>, N>& A, const std::array<I, N>& v) {
+  std::array<I, N> r;
+  for (std::size_t i = 0; i < N; ++i) {
+    I s(0.0);
+    for (std::size_t j = 0; j < N; ++j) s += A[i][j] * v[j];
+    r[i] = s;
+  }
+  return r;
+}
+
+// The midpoint matrix of an interval matrix, as doubles.
+template <class I, std::size_t M, std::size_t N>
+Eigen::Matrix<double, int(M), int(N)> mid_matrix(const std::array<std::array<I, N>, M>& A) {
+  Eigen::Matrix<double, int(M), int(N)> m;
+  for (int i = 0; i < int(M); ++i)
+    for (int j = 0; j < int(N); ++j) m(i, j) = static_cast<double>(mid(A[i][j]));
+  return m;
+}
+
+}  // namespace catena

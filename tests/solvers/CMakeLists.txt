@@ -1,0 +1,2 @@
+catena_test(test_kantorovich SOURCES test_kantorovich.cpp LIBS catena::solvers PkgConfig::MPFR)
+catena_test(test_krawczyk SOURCES test_krawczyk.cpp LIBS catena::solvers PkgConfig::MPFR)
