@@ -1,0 +1,141 @@
+// The model's residual systems, in the form of interval/jacobian.hpp: static constexpr int M, N
+// and a templated operator()(const std::array<T, N>& x, std::array<T, M>& f). Their Jacobians
+// come from the dual type (evaluate_with_jacobian); they hold a pointer to a CdprModel that must
+// outlive them. Templated on the number of cables n (the tests instantiate 6 and 8).
+//
+//   IkSystem<n>          x = q (3n), f = IK residuals (2n + 6) at the fixed position C.
+//                        Square for n = 6.
+//   BorderSystem<n, k>   k leading constraints (Limit: tension / length / altitude of cable j)
+//                        with F = k - (n - 6) free pose coordinates:
+//                        x = (q, free coordinates), N = 3n + F, M = 2n + 6 + k;
+//                        f = (IK residuals, the k limit residuals in the order given).
+//                        F = 0: the pose is fixed; F = 1: `free_axis` (0: x, 1: y) is free and the
+//                        other coordinate fixed at C; F = 2: x then y are free.
+//                        n = 6: k = 1 is the paper's arc system S_j^k (19 x 19), k = 2 the
+//                        end-point system (20 x 20); n = 8, k = 3: a border point (25 x 25).
+//   SingularSystem<n>    x = (q, v, free coordinate): IK(q, X) = 0, J_q(q, X) v = 0, c . v = 1,
+//                        N = M = 6n + 1 for n = 6 (37 x 37). J_q v is computed inside operator()
+//                        by evaluating the IK residuals with Dual<T, 1> seeded along v, so that the
+//                        outer Jacobian through Dual<T, N> (nested duals) still works.
+// Pose coordinates of a BorderSystem / SingularSystem that are not free are read from C.
+#pragma once
+
+#include <array>
+#include <cassert>
+#include <stdexcept>
+
+#include "catena/interval/dual.hpp"
+#include "catena/robots/model.hpp"
+
+namespace catena {
+
+template <int n>
+struct IkSystem {
+  static constexpr int N = 3 * n;
+  static constexpr int M = 2 * n + 6;
+
+  const CdprModel* model = nullptr;
+  Eigen::Vector3d C = Eigen::Vector3d::Zero();
+
+  IkSystem() = default;
+  IkSystem(const CdprModel& m, const Eigen::Vector3d& c) : model(&m), C(c) {
+    if (m.n() != n) throw std::invalid_argument("IkSystem: the model's cable count differs");
+  }
+
+  template <class T>
+  void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
+    model->ik_residuals(x.data(), T(C.x()), T(C.y()), T(C.z()), f.data());
+  }
+};
+
+template <int n, int k>
+struct BorderSystem {
+  static constexpr int F = k - (n - 6);  // free pose coordinates
+  static_assert(F >= 0 && F <= 2, "BorderSystem: k - (n - 6) must be 0, 1 or 2");
+  static constexpr int N = 3 * n + F;
+  static constexpr int M = 2 * n + 6 + k;
+
+  const CdprModel* model = nullptr;
+  std::array<Limit, k> limits{};
+  Eigen::Vector3d C = Eigen::Vector3d::Zero();  // the fixed coordinates (z always)
+  int free_axis = 0;                            // F = 1: 0 -> x free, 1 -> y free
+
+  BorderSystem() = default;
+  BorderSystem(const CdprModel& m, const std::array<Limit, k>& lim, const Eigen::Vector3d& c,
+               int axis = 0)
+      : model(&m), limits(lim), C(c), free_axis(axis) {
+    if (m.n() != n) throw std::invalid_argument("BorderSystem: the model's cable count differs");
+    if (axis != 0 && axis != 1) throw std::invalid_argument("BorderSystem: free_axis is 0 or 1");
+  }
+
+  // The platform position encoded by x (free coordinates after q).
+  template <class T>
+  std::array<T, 3> position(const std::array<T, N>& x) const {
+    std::array<T, 3> p = {T(C.x()), T(C.y()), T(C.z())};
+    if constexpr (F == 1) p[free_axis] = x[3 * n];
+    if constexpr (F == 2) {
+      p[0] = x[3 * n];
+      p[1] = x[3 * n + 1];
+    }
+    return p;
+  }
+
+  template <class T>
+  void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
+    const std::array<T, 3> p = position(x);
+    model->ik_residuals(x.data(), p[0], p[1], p[2], f.data());
+    for (int j = 0; j < k; ++j) f[2 * n + 6 + j] = model->limit_residual(limits[j], x.data());
+  }
+};
+
+template <int n>
+struct SingularSystem {
+  static_assert(n == 6, "SingularSystem: the IK must be square (n = 6)");
+  static constexpr int Q = 3 * n;
+  static constexpr int N = 2 * Q + 1;
+  static constexpr int M = (2 * n + 6) + Q + 1;
+
+  const CdprModel* model = nullptr;
+  Eigen::Vector3d C = Eigen::Vector3d::Zero();
+  int free_axis = 0;    // 0 -> x free, 1 -> y free
+  std::array<double, Q> c{};  // normalisation c . v = 1 (e.g. v at the previous point)
+
+  SingularSystem() = default;
+  SingularSystem(const CdprModel& m, const Eigen::Vector3d& pos, int axis,
+                 const std::array<double, Q>& normal)
+      : model(&m), C(pos), free_axis(axis), c(normal) {
+    if (m.n() != n) throw std::invalid_argument("SingularSystem: the model's cable count differs");
+    if (axis != 0 && axis != 1) throw std::invalid_argument("SingularSystem: free_axis is 0 or 1");
+  }
+
+  template <class T>
+  std::array<T, 3> position(const std::array<T, N>& x) const {
+    std::array<T, 3> p = {T(C.x()), T(C.y()), T(C.z())};
+    p[free_axis] = x[2 * Q];
+    return p;
+  }
+
+  template <class T>
+  void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
+    constexpr int K = 2 * n + 6;
+    const std::array<T, 3> p = position(x);
+    // One directional derivative: q + eps v, the pose constant. Its value part is IK(q, X).
+    using D = Dual<T, 1>;
+    std::array<D, Q> qd;
+    for (int i = 0; i < Q; ++i) {
+      qd[i] = D(x[i]);
+      qd[i].v[0] = x[Q + i];
+    }
+    std::array<D, K> fd;
+    model->ik_residuals(qd.data(), D(p[0]), D(p[1]), D(p[2]), fd.data());
+    for (int i = 0; i < K; ++i) {
+      f[i] = fd[i].a;
+      f[K + i] = fd[i].v[0];
+    }
+    T cv = T(-1.0);
+    for (int i = 0; i < Q; ++i) cv = cv + c[i] * x[Q + i];
+    f[K + Q] = cv;
+  }
+};
+
+}  // namespace catena
