@@ -2,8 +2,10 @@
 //
 // A value of type Interval stands for a set of reals: every operation returns an interval that
 // contains f(x) for every x of its arguments (the inclusion property). Unbounded intervals use
-// +-inf endpoints (never attained); the empty set is its own value (is_empty()), and every
-// operation on an empty argument returns empty. No operation returns NaN endpoints.
+// +-inf endpoints (never attained: [1, inf] is the half-line x >= 1); the empty set is its own
+// value (is_empty(), any lo > hi), and every operation on an empty argument returns empty. No
+// operation returns NaN endpoints, nor [inf, inf] / [-inf, -inf] (which are not sets of reals).
+// Conventions in interval/README.md.
 #pragma once
 
 #include <algorithm>
@@ -18,9 +20,13 @@ namespace catena {
 
 class Interval {
  public:
-  // A point interval. A double constant in a formula is its own exact value.
+  // A point interval. A double constant in a formula is its own exact value. A non-finite
+  // double is no real: +inf becomes [max, inf], -inf [-inf, -max], NaN entire (unknown).
   constexpr Interval() : lo_(0.0), hi_(0.0) {}
-  constexpr Interval(double x) : lo_(x), hi_(x) {}  // NOLINT: implicit, as a scalar must be
+  constexpr Interval(double x)  // NOLINT: implicit, as a scalar must be
+      : lo_(x == rounding::kInf ? rounding::kMax : x != x ? -rounding::kInf : x),
+        hi_(x == -rounding::kInf ? -rounding::kMax : x != x ? rounding::kInf : x) {}
+  // [lo, hi] as given (lo > hi is the empty set); the caller keeps lo < inf and hi > -inf.
   constexpr Interval(double lo, double hi) : lo_(lo), hi_(hi) {}
   template <class I>
     requires std::is_integral_v<I>
@@ -31,7 +37,8 @@ class Interval {
   // The hull of two doubles in any order; NaN gives entire (nothing is known).
   static Interval hull(double a, double b) {
     if (a != a || b != b) return entire();
-    return a <= b ? Interval(a, b) : Interval(b, a);
+    if (b < a) std::swap(a, b);
+    return {a == rounding::kInf ? rounding::kMax : a, b == -rounding::kInf ? -rounding::kMax : b};
   }
 
   constexpr double lo() const { return lo_; }
