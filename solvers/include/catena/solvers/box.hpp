@@ -18,6 +18,13 @@ namespace catena {
 
 template <class I, int N>
 using Box = std::array<I, N>;
+
+// A double near the middle of x (Interval's mid is a double; other types convert to Interval).
+inline double mid_double(const Interval& x) { return mid(x); }
+template <class I>
+double mid_double(const I& x) {
+  return mid(to_interval(x));
+}
 template <class I, int M, int N>
 using IMat = std::array<std::array<I, N>, M>;
 
@@ -53,7 +60,7 @@ Box<I, int(N)> point_box(const std::array<double, N>& x) {
 template <class I, std::size_t N>
 std::array<double, N> midpoint(const std::array<I, N>& X) {
   std::array<double, N> x;
-  for (std::size_t k = 0; k < N; ++k) x[k] = static_cast<double>(mid(X[k]));
+  for (std::size_t k = 0; k < N; ++k) x[k] = mid_double(X[k]);
   return x;
 }
 
@@ -160,7 +167,7 @@ template <class I, std::size_t M, std::size_t N>
 Eigen::Matrix<double, int(M), int(N)> mid_matrix(const std::array<std::array<I, N>, M>& A) {
   Eigen::Matrix<double, int(M), int(N)> m;
   for (int i = 0; i < int(M); ++i)
-    for (int j = 0; j < int(N); ++j) m(i, j) = static_cast<double>(mid(A[i][j]));
+    for (int j = 0; j < int(N); ++j) m(i, j) = mid_double(A[i][j]);
   return m;
 }
 

@@ -1,0 +1,188 @@
+// Branch-and-prune: every zero of a system in a box, as certified boxes (exactly one zero each)
+// and undecided boxes (reached the minimal width without a decision: reported, never dropped).
+//
+// The search is generic over three policies (IBEX's split of contractors, bisectors, solvers):
+//   prune(X) -> Prune     contracts X; Empty / Unique (X then holds exactly one zero) / Open
+//   split(X) -> int       the component to bisect, or -1 when X is too small to split
+// Subtrees run as OpenMP tasks. Decisions depend only on the box, so the tree, the boxes counted
+// and the (sorted) output do not depend on the thread count, except when max_boxes truncates.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+#include "catena/solvers/contractors.hpp"
+
+namespace catena {
+
+struct BranchAndPruneOptions {
+  int threads = 0;               // 0: OpenMP's default
+  long max_boxes = 20'000'000;   // beyond this, open boxes are reported undecided unprocessed
+};
+
+template <std::size_t N>
+struct BranchAndPruneResult {
+  std::vector<std::array<Interval, N>> certified;  // exactly one zero in each
+  std::vector<std::array<Interval, N>> undecided;  // may hold zeros
+  long boxes = 0;                                   // boxes processed (pruned)
+  double seconds = 0.0;
+  bool truncated = false;
+};
+
+// Lexicographic order on lower then upper bounds: a canonical order for the output.
+template <std::size_t N>
+bool box_less(const std::array<Interval, N>& a, const std::array<Interval, N>& b) {
+  for (std::size_t k = 0; k < N; ++k) {
+    if (a[k].lo() != b[k].lo()) return a[k].lo() < b[k].lo();
+    if (a[k].hi() != b[k].hi()) return a[k].hi() < b[k].hi();
+  }
+  return false;
+}
+
+// Bisection of component k at a point slightly off the middle (a zero on a symmetric problem's
+// midplane would otherwise sit on the face shared by two boxes).
+template <std::size_t N>
+std::pair<std::array<Interval, N>, std::array<Interval, N>> bisect(const std::array<Interval, N>& X, int k) {
+  auto A = X, B = X;
+  const double lo = X[k].lo(), hi = X[k].hi();
+  double m = lo + 0.4921875 * (hi - lo);
+  if (!(m > lo && m < hi)) m = mid(X[k]);
+  A[k] = Interval(lo, m);
+  B[k] = Interval(m, hi);
+  return {A, B};
+}
+
+template <std::size_t N, class PruneFn, class SplitFn>
+BranchAndPruneResult<N> branch_and_prune(const std::array<Interval, N>& X0, const PruneFn& prune,
+                                         const SplitFn& split, const BranchAndPruneOptions& opt = {}) {
+  using B = std::array<Interval, N>;
+  BranchAndPruneResult<N> res;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<long> boxes{0};
+  std::atomic<bool> truncated{false};
+  std::vector<B> certified, undecided;
+
+  // Recursion over the tree; one subtree of each split becomes a task.
+  auto explore = [&](auto&& self, B X) -> void {
+    for (;;) {
+      if (boxes.fetch_add(1) >= opt.max_boxes) {
+        truncated = true;
+#pragma omp critical(catena_bp_out)
+        undecided.push_back(X);
+        return;
+      }
+      const Prune p = prune(X);
+      if (p == Prune::Empty) return;
+      if (p == Prune::Unique) {
+#pragma omp critical(catena_bp_out)
+        certified.push_back(X);
+        return;
+      }
+      const int k = split(X);
+      if (k < 0) {
+#pragma omp critical(catena_bp_out)
+        undecided.push_back(X);
+        return;
+      }
+      auto [L, R] = bisect(X, k);
+      const auto* fn = &self;
+#pragma omp task default(shared) firstprivate(L, fn)
+      (*fn)(*fn, L);
+      X = R;
+    }
+  };
+
+  const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+#pragma omp single
+  explore(explore, X0);
+
+  std::sort(certified.begin(), certified.end(), box_less<N>);
+  std::sort(undecided.begin(), undecided.end(), box_less<N>);
+  res.certified = std::move(certified);
+  res.undecided = std::move(undecided);
+  res.boxes = std::min(boxes.load(), opt.max_boxes);
+  res.truncated = truncated;
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+// ---- bisectors -----------------------------------------------------------------------------
+// The component of largest width relative to the initial box; -1 below `min_width` (relative).
+template <std::size_t N>
+struct LargestRelativeWidth {
+  std::array<double, N> reference;
+  double min_width = 1e-10;
+  int operator()(const std::array<Interval, N>& X) const {
+    int best = -1;
+    double w_best = min_width;
+    for (std::size_t k = 0; k < N; ++k) {
+      const double w = width(X[k]) / reference[k];
+      if (w > w_best) {
+        w_best = w;
+        best = int(k);
+      }
+    }
+    return best;
+  }
+};
+
+// Kearfott's smear: the component k maximising max_i |J_ik(X)| w(X_k); falls back to the widest
+// relative component when J is unbounded; -1 when every relative width is below `min_width`.
+template <System S>
+struct Smear {
+  static constexpr int N = S::N;
+  const S& sys;
+  std::array<double, N> reference;
+  double min_width = 1e-10;
+  int operator()(const Box<Interval, N>& X) const {
+    const LargestRelativeWidth<N> fallback{reference, min_width};
+    if (fallback(X) < 0) return -1;
+    Box<Interval, S::M> f;
+    IMat<Interval, S::M, N> J;
+    enclose_with_jacobian(sys, X, f, J);
+    int best = -1;
+    double s_best = 0.0;
+    for (int k = 0; k < N; ++k) {
+      if (width(X[k]) / reference[k] <= min_width) continue;
+      double s = 0.0;
+      for (int i = 0; i < S::M; ++i) s = std::max(s, mag(J[i][k]));
+      s *= width(X[k]);
+      if (!std::isfinite(s)) return fallback(X);
+      if (s > s_best) {
+        s_best = s;
+        best = k;
+      }
+    }
+    return best >= 0 ? best : fallback(X);
+  }
+};
+
+// ---- all zeros of a square system in a box -------------------------------------------------
+struct SolveOptions {
+  bool hc4 = true;
+  bool smear = true;
+  double min_width = 1e-10;  // relative to the initial box
+  RootTestMethod method = RootTestMethod::HansenSengupta;
+  BranchAndPruneOptions search;
+};
+
+template <System S>
+  requires(S::M == S::N)
+BranchAndPruneResult<S::N> solve_all(const S& sys, const Box<Interval, S::N>& X0,
+                                     const SolveOptions& opt = {}) {
+  constexpr int N = S::N;
+  const NewtonContractor<S> newton{sys, opt.method};
+  const Hc4Contractor<S> hc4(sys, X0);
+  const Sequence<Hc4Contractor<S>, NewtonContractor<S>, N> both{hc4, newton};
+  auto prune = [&](Box<Interval, N>& X) { return opt.hc4 ? both(X) : newton(X); };
+  const auto ref = widths(X0);
+  if (opt.smear) return branch_and_prune(X0, prune, Smear<S>{sys, ref, opt.min_width}, opt.search);
+  return branch_and_prune(X0, prune, LargestRelativeWidth<N>{ref, opt.min_width}, opt.search);
+}
+
+}  // namespace catena
