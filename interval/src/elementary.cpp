@@ -78,9 +78,20 @@ Interval sqrt(const Interval& x) {
   return {rounding::sqrt_down(d.lo()), rounding::sqrt_up(d.hi())};
 }
 
+// x^n for n < 0 as (1/x)^|n| when 0 is not in X: x^|n| would overflow where x^n does not.
+static Interval pow_negative(const Interval& x, int n) {
+  const unsigned m = 0u - unsigned(n);
+  const Interval r = Interval(1.0) / x;
+  if (m % 2 == 0) return {pow_pos<false>(mig(r), m), pow_pos<true>(mag(r), m)};
+  auto down = [m](double v) { return v >= 0 ? pow_pos<false>(v, m) : -pow_pos<true>(-v, m); };
+  auto up = [m](double v) { return v >= 0 ? pow_pos<true>(v, m) : -pow_pos<false>(-v, m); };
+  return {down(r.lo()), up(r.hi())};
+}
+
 Interval pow(const Interval& x, int n) {
   if (x.is_empty()) return x;
   if (n == 0) return Interval(1.0);
+  if (n < 0 && !contains(x, 0.0)) return pow_negative(x, n);
   const unsigned m = n < 0 ? 0u - unsigned(n) : unsigned(n);  // no overflow for INT_MIN
   Interval p;
   if (m % 2 == 0) {
@@ -160,7 +171,7 @@ Interval acosh(const Interval& x) {
 
 Interval atanh(const Interval& x) {
   const Interval d = intersect(x, Interval(-1.0, 1.0));
-  if (d.is_empty()) return d;
+  if (d.is_empty() || d.lo() == 1.0 || d.hi() == -1.0) return Interval::empty();  // poles only
   auto f = [](double v) { return v == 1.0 ? kInf : v == -1.0 ? -kInf : std::atanh(v); };
   return keep_sign(increasing(d, f, libm_ulps::atanh), d);
 }

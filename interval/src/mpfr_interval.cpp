@@ -467,6 +467,13 @@ MpfrInterval hull(const MpfrInterval& a, const MpfrInterval& b) {
   return r;
 }
 
+MpfrInterval abs_slope(const MpfrInterval& x) {
+  if (x.is_empty()) return x;
+  if (mpfr_sgn(x.lo()) > 0) return MpfrInterval(1.0);
+  if (mpfr_sgn(x.hi()) < 0) return MpfrInterval(-1.0);
+  return MpfrInterval(-1.0, 1.0);
+}
+
 double selector_value(const MpfrInterval& x) {
   if (x.is_empty()) return std::numeric_limits<double>::quiet_NaN();
   return mpfr_get_d(mid(x).lo(), MPFR_RNDN);

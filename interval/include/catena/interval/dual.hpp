@@ -107,8 +107,7 @@ CATENA_DUAL_MIXED(/)
 // Elementary functions by the chain rule; T's own functions are found by ADL or std.
 template <class T, int N>
 Dual<T, N> sqr(const Dual<T, N>& x) {
-  using std::pow;
-  return chain(x, x.a * x.a, T(2.0) * x.a);
+  return chain(x, sqr(x.a), T(2.0) * x.a);
 }
 template <class T, int N>
 Dual<T, N> sqrt(const Dual<T, N>& x) {
@@ -166,12 +165,12 @@ template <class T, int N>
 Dual<T, N> asinh(const Dual<T, N>& x) {
   using std::asinh;
   using std::sqrt;
-  return chain(x, asinh(x.a), T(1.0) / sqrt(T(1.0) + x.a * x.a));
+  return chain(x, asinh(x.a), T(1.0) / sqrt(T(1.0) + sqr(x.a)));
 }
 template <class T, int N>
 Dual<T, N> atan(const Dual<T, N>& x) {
   using std::atan;
-  return chain(x, atan(x.a), T(1.0) / (T(1.0) + x.a * x.a));
+  return chain(x, atan(x.a), T(1.0) / (T(1.0) + sqr(x.a)));
 }
 template <class T, int N>
 Dual<T, N> sin(const Dual<T, N>& x) {
@@ -188,10 +187,68 @@ Dual<T, N> cos(const Dual<T, N>& x) {
 template <class T, int N>
 Dual<T, N> atan2(const Dual<T, N>& y, const Dual<T, N>& x) {
   using std::atan2;
-  const T r2 = x.a * x.a + y.a * y.a;
+  const T r2 = sqr(x.a) + sqr(y.a);
   Dual<T, N> r(atan2(y.a, x.a));
   for (int k = 0; k < N; ++k) r.v[k] = (x.a * y.v[k] - y.a * x.v[k]) / r2;
   return r;
+}
+
+// |x|, min and max: Lipschitz, not smooth. Where x may be 0 the derivative of |x| is enclosed by
+// [-1, 1] (Clarke's generalized gradient) for interval scalars, and is 0 for double; a second
+// derivative there does not exist and is unbounded (entire; NaN for double).
+inline bool may_be_zero(double x) { return x == 0.0; }
+inline bool may_be_zero(const Interval& x) { return contains(x, 0.0); }
+template <class T, int N>
+bool may_be_zero(const Dual<T, N>& x) { return may_be_zero(x.a); }
+
+inline double unbounded_like(double) { return std::numeric_limits<double>::quiet_NaN(); }
+inline Interval unbounded_like(const Interval&) { return Interval::entire(); }
+template <class T, int N>
+Dual<T, N> unbounded_like(const Dual<T, N>& x) {
+  Dual<T, N> r(unbounded_like(x.a));
+  for (int k = 0; k < N; ++k) r.v[k] = unbounded_like(x.a);
+  return r;
+}
+
+inline double abs_slope(double x) { return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0; }
+inline Interval abs_slope(const Interval& x) {
+  if (x.is_empty()) return x;
+  return certainly_positive(x) ? Interval(1.0) : certainly_negative(x) ? Interval(-1.0) : Interval(-1.0, 1.0);
+}
+template <class T, int N>
+Dual<T, N> abs_slope(const Dual<T, N>& x) {
+  Dual<T, N> r(abs_slope(x.a));
+  if (may_be_zero(x.a))
+    for (int k = 0; k < N; ++k) r.v[k] = unbounded_like(x.a);
+  return r;
+}
+
+template <class T, int N>
+Dual<T, N> abs(const Dual<T, N>& x) {
+  using std::abs;
+  return chain(x, abs(x.a), abs_slope(x.a));
+}
+// min = (x + y - |x - y|) / 2 and max = (x + y + |x - y|) / 2: identities on the whole domain,
+// so their derivatives enclose the generalized gradient; the value is taken directly (tighter).
+template <class T, int N>
+Dual<T, N> min(const Dual<T, N>& x, const Dual<T, N>& y) {
+  using std::min;
+  Dual<T, N> r = (x + y - abs(x - y)) * 0.5;
+  r.a = min(x.a, y.a);
+  return r;
+}
+template <class T, int N>
+Dual<T, N> max(const Dual<T, N>& x, const Dual<T, N>& y) {
+  using std::max;
+  Dual<T, N> r = (x + y + abs(x - y)) * 0.5;
+  r.a = max(x.a, y.a);
+  return r;
+}
+template <class T, int N>
+Dual<T, N> tan(const Dual<T, N>& x) {
+  using std::tan;
+  const T t = tan(x.a);
+  return chain(x, t, T(1.0) + sqr(t));
 }
 
 // The plain value, through any depth of nesting.

@@ -115,6 +115,7 @@ std::ostream& operator<<(std::ostream& os, const Interval& x);
 // The double that templated code uses to choose between equivalent formulas (never for proofs).
 inline double selector_value(const Interval& x) { return mid(x); }
 inline double selector_value(double x) { return x; }
+inline double sqr(double x) { return x * x; }
 
 }  // namespace catena
 

@@ -137,6 +137,11 @@ double selector_value(const MpfrInterval& x);
 
 std::ostream& operator<<(std::ostream& os, const MpfrInterval& x);
 
+// For Dual<MpfrInterval, N> (see dual.hpp).
+inline bool may_be_zero(const MpfrInterval& x) { return contains(x, 0.0); }
+inline MpfrInterval unbounded_like(const MpfrInterval&) { return MpfrInterval::entire(); }
+MpfrInterval abs_slope(const MpfrInterval& x);
+
 inline MpfrInterval& MpfrInterval::operator+=(const MpfrInterval& y) { return *this = *this + y; }
 inline MpfrInterval& MpfrInterval::operator-=(const MpfrInterval& y) { return *this = *this - y; }
 inline MpfrInterval& MpfrInterval::operator*=(const MpfrInterval& y) { return *this = *this * y; }

@@ -3,9 +3,6 @@
 
 #include "catena/interval/interval.hpp"
 #include "catena/interval/dual.hpp"
+#include "catena/interval/reverse.hpp"
 
-namespace catena {
-
-inline double sqr(double x) { return x * x; }
-
-}  // namespace catena
+// sqr(double) lives in interval.hpp, so that templated code sees it wherever it sees Interval.
