@@ -1,0 +1,110 @@
+// catena plot report.json -o fig.png|svg|pdf: draws a report with scripts/plot_report.py.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "catena/workspace/report.hpp"
+#include "command.hpp"
+
+namespace catena::app {
+
+namespace fs = std::filesystem;
+
+fs::path resolve_robot(const std::string& arg) {
+  const fs::path p(arg);
+  if (fs::exists(p)) return p;
+#ifdef CATENA_ROBOTS_DIR
+  for (const std::string& name : {arg, arg + ".json"}) {
+    const fs::path q = fs::path(CATENA_ROBOTS_DIR) / name;
+    if (fs::exists(q)) return q;
+  }
+#endif
+  throw InputError("no robot file '" + arg + "'");
+}
+
+fs::path plot_script() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (fs::path d = exe.parent_path(); !d.empty() && d != d.parent_path(); d = d.parent_path())
+      if (fs::exists(d / "scripts" / "plot_report.py")) return d / "scripts" / "plot_report.py";
+#ifdef CATENA_ROBOTS_DIR
+  const fs::path s = fs::path(CATENA_ROBOTS_DIR).parent_path() / "scripts" / "plot_report.py";
+  if (fs::exists(s)) return s;
+#endif
+  throw InputError("cannot find scripts/plot_report.py");
+}
+
+static std::string quote(const std::string& s) {
+  std::string r = "'";
+  for (char c : s) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return r + "'";
+}
+
+void run_plot(const std::vector<std::string>& args) {
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string cmd = python + " " + quote(plot_script().string());
+  for (const std::string& a : args) cmd += " " + quote(a);
+  if (std::system(cmd.c_str()) != 0) throw InputError("the plot script failed: " + cmd);
+}
+
+}  // namespace catena::app
+
+namespace {
+
+namespace fs = std::filesystem;
+using catena::app::InputError;
+
+struct PlotArgs {
+  std::string report, output, title, compare, zoom;
+  bool no_regions = false;
+};
+
+int run_plot_command(const PlotArgs& a) {
+  std::ifstream in(a.report);
+  if (!in) throw InputError("cannot read " + a.report);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    (void)catena::workspace::report_from_json_text(text);
+  } catch (const std::exception& e) {
+    throw InputError(a.report + ": " + e.what());
+  }
+  const std::string ext = fs::path(a.output).extension().string();
+  if (ext != ".png" && ext != ".svg" && ext != ".pdf") throw InputError("-o must end in .png, .svg or .pdf");
+  // Draw into a temporary file and rename, so that a failed plot leaves nothing behind.
+  const fs::path out(a.output);
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  fs::create_directories(dir);
+  const fs::path tmp = dir / ("." + out.stem().string() + ".tmp" + std::to_string(::getpid()) + ext);
+  std::vector<std::string> args{a.report, "-o", tmp.string()};
+  if (!a.title.empty()) args.insert(args.end(), {"--title", a.title});
+  if (!a.compare.empty()) args.insert(args.end(), {"--compare", a.compare});
+  if (!a.zoom.empty()) args.insert(args.end(), {"--zoom", a.zoom});
+  if (a.no_regions) args.push_back("--no-regions");
+  try {
+    catena::app::run_plot(args);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, out);
+  catena::app::progress("plot", out.string());
+  return 0;
+}
+
+const bool registered = catena::app::register_command(
+    {"plot", "draw a workspace report (PNG, SVG or PDF) with scripts/plot_report.py",
+     [](CLI::App& sub) -> std::function<int()> {
+       auto a = std::make_shared<PlotArgs>();
+       sub.add_option("report", a->report, "report written by catena trace")->required();
+       sub.add_option("-o,--output", a->output, "figure: .png, .svg or .pdf")->required();
+       sub.add_option("--title", a->title, "title");
+       sub.add_option("--compare", a->compare, "a second report drawn over the first");
+       sub.add_option("--zoom", a->zoom, "xmin,xmax,ymin,ymax");
+       sub.add_flag("--no-regions", a->no_regions, "arcs only");
+       return [a] { return run_plot_command(*a); };
+     }});
+
+}  // namespace

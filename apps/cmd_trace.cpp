@@ -1,0 +1,118 @@
+// catena trace ROBOT: the certified border of a horizontal slice of the workspace (paper III).
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "catena/robots/robot.hpp"
+#include "catena/workspace/tracer.hpp"
+#include "command.hpp"
+
+namespace catena::app {
+std::filesystem::path resolve_robot(const std::string& arg);  // cmd_plot.cpp
+}
+
+namespace {
+
+using catena::app::InputError;
+
+struct TraceArgs {
+  std::string robot, output;
+  double z = NAN, T = NAN, lmax = NAN, hmin = NAN, step = 0.25;
+  std::string start;
+  bool ideal = false, fixed_step = false, exact = false, no_singular = false, no_regions = false;
+  int threads = 1;
+};
+
+double finite(double v, const std::string& opt) {
+  if (!std::isfinite(v)) throw InputError(opt + " must be a finite number");
+  return v;
+}
+
+// Options to tracer options, with the robot file's defaults.
+catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::Robot& r) {
+  catena::workspace::TraceOptions o;
+  o.z = std::isnan(a.z) ? r.slice.z : finite(a.z, "--z");
+  o.rpy = r.slice.rpy;
+  o.T = std::isnan(a.T) ? r.tension_limit : finite(a.T, "--T");
+  if (!(o.T > 0.0)) throw InputError("--T must be positive (got " + std::to_string(o.T) + ")");
+  o.start_x = r.slice.start.x();
+  o.start_y = r.slice.start.y();
+  if (!a.start.empty()) {
+    std::istringstream is(a.start);
+    double x, y;
+    char comma;
+    const bool parsed = bool(is >> x >> comma >> y) && comma == ',';
+    if (!parsed || !(is >> std::ws).eof())
+      throw InputError("--start must be x,y (got '" + a.start + "')");
+    o.start_x = finite(x, "--start x");
+    o.start_y = finite(y, "--start y");
+  }
+  if (!std::isnan(a.lmax)) {
+    o.L_max = finite(a.lmax, "--lmax");
+    if (!(o.L_max > 0.0)) throw InputError("--lmax must be positive");
+  }
+  if (!std::isnan(a.hmin)) o.h_min = finite(a.hmin, "--hmin");
+  o.ideal = a.ideal;
+  o.certified = !a.fixed_step;
+  o.exact_tension = a.exact;
+  o.step = finite(a.step, "--step");
+  if (!(o.step > 0.0) || o.step > 10.0) throw InputError("--step must be in (0, 10] m");
+  if (a.threads < 1) throw InputError("--threads must be at least 1");
+  o.threads = a.threads;
+  o.singular_curves = !a.no_singular;
+  o.regions = !a.no_regions;
+  o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
+  return o;
+}
+
+int run_trace(const TraceArgs& a) {
+  catena::Robot robot;
+  try {
+    robot = catena::load_robot(catena::app::resolve_robot(a.robot));
+  } catch (const catena::RobotFileError& e) {
+    throw InputError(e.what());
+  }
+  if (robot.n() != 6) throw InputError(robot.name + ": the tracer handles 6 cables, the robot has " + std::to_string(robot.n()));
+  const catena::workspace::TraceOptions o = trace_options(a, robot);
+  catena::workspace::Report rep;
+  try {
+    rep = catena::workspace::trace(robot, o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  const std::filesystem::path out(a.output);
+  catena::app::write_file_atomically(out, catena::workspace::to_json_text(rep));
+  std::filesystem::path csv = out;
+  csv.replace_extension(".csv");
+  catena::app::write_file_atomically(csv, catena::workspace::polylines_csv(rep));
+  std::ostringstream os;
+  os << rep.counts["arcs"] << " arcs, " << rep.counts["end_points"] << " end-points, " << rep.counts["crossings"]
+     << " crossings, " << rep.counts["singular_points"] << " singular points, " << rep.counts["regions"]
+     << " regions; " << rep.counts["certified_vertices"] << "/" << rep.counts["vertices"] << " vertices certified; "
+     << rep.timings["total"] << " s";
+  catena::app::progress("trace", os.str() + " -> " + out.string());
+  return 0;
+}
+
+const bool registered = catena::app::register_command(
+    {"trace", "trace the border of a horizontal slice of the workspace (certified by default)",
+     [](CLI::App& sub) -> std::function<int()> {
+       auto a = std::make_shared<TraceArgs>();
+       sub.add_option("robot", a->robot, "robot file, or the name of a robot in robots/")->required();
+       sub.add_option("--z", a->z, "altitude of the slice [m] (default: the robot file's)");
+       sub.add_option("--T", a->T, "tension limit [N] (default: the robot file's)");
+       sub.add_option("--start", a->start, "start pose x,y [m] (default: the robot file's)");
+       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: none)");
+       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: none)");
+       sub.add_flag("--ideal", a->ideal, "ideal (massless, inextensible) cables");
+       sub.add_flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
+       sub.add_flag("--exact-tension", a->exact, "bound the tension at the upper end A, not the paper's H_j");
+       sub.add_option("--step", a->step, "largest step (--float: the step) [m]")->capture_default_str();
+       sub.add_option("--threads", a->threads, "threads")->capture_default_str();
+       sub.add_flag("--no-singular", a->no_singular, "do not trace singular curves");
+       sub.add_flag("--no-regions", a->no_regions, "do not build the regions");
+       sub.add_option("-o,--output", a->output, "report (JSON; the polylines go to the same name .csv)")->required();
+       return [a] { return run_trace(*a); };
+     }});
+
+}  // namespace

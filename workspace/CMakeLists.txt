@@ -1,0 +1,13 @@
+# The workspace tracer (paper section III): extremal poses, continuation, completion, crossings,
+# singular curves, regions, and the report they produce.
+add_library(catena_workspace STATIC
+  src/report.cpp
+  src/geometry.cpp
+  src/ideal.cpp
+  src/regions.cpp
+  src/tracer.cpp
+)
+add_library(catena::workspace ALIAS catena_workspace)
+target_include_directories(catena_workspace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(catena_workspace PUBLIC catena_flags catena::interval catena::solvers catena::robots
+                      nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

@@ -1,0 +1,37 @@
+// The regions of a slice: the bounded faces of the arrangement of all traced curves, each
+// classified by the IK solutions that exist inside it with every constraint within its bound.
+// Faces whose solutions continue into each other across a shared edge form one region (one sheet
+// of the IK solution set over the plane, as the paper's Fig. 5 separates the branches of S4 and S5).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "catena/workspace/geometry.hpp"
+#include "catena/workspace/report.hpp"
+
+namespace catena::workspace {
+
+struct RegionInput {
+  std::vector<Polyline> curves;
+  std::vector<std::vector<std::vector<double>>> q;  // IK unknowns at every vertex of every curve
+  std::vector<int> curve_arc;                       // the report's arc id of each curve
+  // Is q at (x, y) inside (every constraint within its bound, Fx > 0)?
+  std::function<bool(double x, double y, const std::vector<double>& q)> feasible;
+  // Continue the IK solution q0 at (x0, y0) to (x1, y1); false when it is lost.
+  std::function<bool(double x0, double y0, const std::vector<double>& q0, double x1, double y1,
+                     std::vector<double>& q1)>
+      ik_from;
+  int threads = 1;
+  double snap = 1e-7;
+};
+
+struct RegionOutput {
+  std::vector<Region> regions;
+  double union_area = 0.0;
+  long faces = 0;
+};
+
+RegionOutput build_regions(const RegionInput& in);
+
+}  // namespace catena::workspace

@@ -1,0 +1,155 @@
+// The result of tracing one slice of the workspace: arcs of the border, their end-points, the
+// crossings of arcs on different branches, singular points and curves, and the regions they bound.
+// Its JSON form (docs/report.md) is what `catena trace` writes and what verify/ reads back.
+#pragma once
+
+#include <array>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace catena::workspace {
+
+// The slice: altitude, orientation, tension threshold, start pose and the optional limits.
+struct Slice {
+  double z = 0.0;
+  std::vector<double> orientation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // R, row-major
+  double T = 0.0;
+  double start_x = 0.0, start_y = 0.0;
+  double L_max = 0.0;      // 0: no limit on the unstrained lengths
+  double h = 0.0;          // lowest admissible cable altitude, when has_h
+  bool has_h = false;
+  std::string model = "sagging";   // sagging | ideal
+  std::string tension = "B";       // B: the paper's H_j = Fx^2 + Fz^2; A: the exact upper-end tension
+  bool certified = true;           // false for --float: nothing below is proven
+  double step = 0.0;               // the fixed step of --float, the initial step otherwise
+};
+
+// One constraint at its bound on a border arc: H_j = T^2 (tension), L0_j = L_max (length), the
+// lowest point of cable j at h (altitude), or the IK Jacobian singular (singular, cable 0).
+struct Leading {
+  std::string kind;  // tension | length | altitude | singular
+  int cable = 0;     // 1..n, 0 for singular
+};
+
+// A point of an arc with the IK unknowns there (q[3i] = Fx_i, q[3i+1] = Fz_i, q[3i+2] = L0_i,
+// then, on a singular curve, the kernel vector v). `certified` is true only when Kantorovich's
+// test proved that Newton from the previous vertex converges to a unique solution here.
+struct Vertex {
+  double x = 0.0, y = 0.0;
+  std::vector<double> q;
+  bool certified = false;
+  double residual = 0.0;  // |f|_inf of the arc's system at (x, y, q)
+};
+
+struct Arc {
+  int id = 0;
+  int branch = 0;  // index of the IK solution at the start pose this arc descends from
+  std::string kind;              // kind of the first leading constraint
+  std::vector<Leading> leading;  // usually one
+  std::vector<Vertex> vertices;
+  std::string start;   // how it started: extremal x+ | x- | y+ | y- | end-point N | singular N
+  std::string stop_forward, stop_backward;  // end-point | closed | singular | lost | bound | steps
+  bool closed = false;
+  std::vector<int> end_points;  // ids of end-points at its two ends (when any)
+  std::vector<int> cables() const;
+};
+
+// A pose with two constraints at their bounds: where two arcs of the same branch meet.
+struct EndPoint {
+  int id = 0;
+  int branch = 0;
+  double x = 0.0, y = 0.0;
+  std::vector<double> q;
+  std::vector<Leading> leading;  // two
+  std::vector<int> arcs;         // arcs that end or start here
+  bool certified = false;
+  bool used_as_start = false;
+};
+
+// H_j along one axis direction from a crossing, on one of the two branches (Fig. 3).
+struct Probe {
+  int arc = 0;
+  std::string direction;  // x+ | x- | y+ | y-
+  std::vector<double> s;  // distance from the crossing
+  std::vector<std::vector<double>> H;  // H[k][j]: H_j / T^2 at s[k]
+  std::string stop;       // singular | outside | range
+};
+
+// Where two arcs on different branches cross (the point M of the paper).
+struct Crossing {
+  int id = 0;
+  double x = 0.0, y = 0.0;
+  std::vector<int> arcs;                 // two
+  std::vector<int> branches;             // their branches
+  std::vector<std::vector<double>> q;    // the IK solution of each arc there
+  bool solved = false;     // refined with IK + both leading equations (x, y free)
+  bool certified = false;  // ... and the refinement proven by Kantorovich
+  std::vector<Probe> probes;
+};
+
+struct SingularPoint {
+  int id = 0;
+  int branch = 0;
+  double x = 0.0, y = 0.0;
+  std::vector<double> q;
+  std::string source;   // where it was met
+  bool on_curve = false;  // solved on the augmented system (IK + J v = 0)
+};
+
+struct Region {
+  int id = 0;
+  int branch = 0;   // the sheet of IK solutions it lies on (see docs/report.md)
+  std::vector<std::array<double, 2>> polygon;  // counter-clockwise
+  std::vector<std::vector<std::array<double, 2>>> holes;
+  double area = 0.0;            // polygon minus holes, m^2
+  std::vector<int> arcs;        // arcs that bound it
+};
+
+struct Report {
+  std::string robot;
+  int cables = 0;
+  Slice slice;
+  std::vector<std::array<double, 3>> anchors;  // the A_i
+  std::vector<Arc> arcs;
+  std::vector<EndPoint> end_points;
+  std::vector<Crossing> crossings;
+  std::vector<SingularPoint> singular_points;
+  std::vector<Region> regions;
+  double union_area = 0.0;
+  std::map<std::string, double> timings;  // seconds per stage
+  std::map<std::string, long> counts;
+  std::vector<std::string> notes;  // what was approximated, undecided or not done
+};
+
+void to_json(nlohmann::json& j, const Slice& v);
+void from_json(const nlohmann::json& j, Slice& v);
+void to_json(nlohmann::json& j, const Leading& v);
+void from_json(const nlohmann::json& j, Leading& v);
+void to_json(nlohmann::json& j, const Vertex& v);
+void from_json(const nlohmann::json& j, Vertex& v);
+void to_json(nlohmann::json& j, const Arc& v);
+void from_json(const nlohmann::json& j, Arc& v);
+void to_json(nlohmann::json& j, const EndPoint& v);
+void from_json(const nlohmann::json& j, EndPoint& v);
+void to_json(nlohmann::json& j, const Probe& v);
+void from_json(const nlohmann::json& j, Probe& v);
+void to_json(nlohmann::json& j, const Crossing& v);
+void from_json(const nlohmann::json& j, Crossing& v);
+void to_json(nlohmann::json& j, const SingularPoint& v);
+void from_json(const nlohmann::json& j, SingularPoint& v);
+void to_json(nlohmann::json& j, const Region& v);
+void from_json(const nlohmann::json& j, Region& v);
+void to_json(nlohmann::json& j, const Report& v);
+void from_json(const nlohmann::json& j, Report& v);
+
+// The report as JSON text (schema "catena-workspace-report/1"). Throws std::runtime_error with a
+// one-line message naming the field when the JSON does not follow the schema.
+std::string to_json_text(const Report& r);
+Report report_from_json_text(const std::string& text);
+
+// One row per vertex: arc,branch,kind,leading,index,x,y,certified.
+std::string polylines_csv(const Report& r);
+
+}  // namespace catena::workspace

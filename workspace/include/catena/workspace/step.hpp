@@ -1,0 +1,115 @@
+// One continuation step along a one-parameter family of square systems F_p(z) = 0, p the fixed
+// pose coordinate: Euler predictor z + eps dz/dp, then either the Kantorovich test of F_{p+eps} at
+// the predicted point (certified mode: the largest eps in eps0, eps0/2, ... that passes), or a
+// plain Newton with halving (--float). Newton then refines the predicted point; in certified mode
+// the step counts as certified only if Newton stayed within the ball r0 of the theorem.
+#pragma once
+
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "catena/solvers/kantorovich.hpp"
+#include "catena/solvers/newton.hpp"
+
+namespace catena::workspace {
+
+struct StepOptions {
+  bool certify = true;
+  double eps_min = 1e-6;  // below this a failing test means a singularity
+  double eps_max = 0.25;
+  NewtonOptions newton{.max_iterations = 30, .step_tolerance = 1e-14};
+};
+
+template <std::size_t N>
+struct StepResult {
+  bool ok = false;         // a new point was computed
+  bool certified = false;  // ... and proven by Kantorovich
+  bool singular = false;   // no step above eps_min could be taken
+  double eps = 0.0;
+  std::array<double, N> z{};
+  int tests = 0;           // Kantorovich tests run
+  double r0 = 0.0;
+};
+
+// Typical sizes of the unknowns (powers of two are taken by the test).
+template <std::size_t N>
+std::vector<double> unknown_scale(const std::array<double, N>& z, const std::vector<double>& floor) {
+  std::vector<double> s(N);
+  for (std::size_t k = 0; k < N; ++k) s[k] = std::max(std::fabs(z[k]), k < floor.size() ? floor[k] : 1.0);
+  return s;
+}
+
+// dz/dp = -J^-1 dF/dp, dF/dp by a central difference (only a predictor, never used in a proof).
+template <class Make, std::size_t NN>
+Eigen::Matrix<double, int(NN), 1> parameter_derivative(const Make& make, double p, const std::array<double, NN>& z) {
+  constexpr int N = int(NN);
+  using S = std::decay_t<decltype(make(p))>;
+  static_assert(S::N == N && S::M == N);
+  Eigen::Matrix<double, N, 1> f;
+  Eigen::Matrix<double, N, N> J;
+  evaluate_with_jacobian(make(p), z, f, J);
+  const double h = 1e-6 * (1.0 + std::fabs(p));
+  const auto fp = evaluate(make(p + h), z);
+  const auto fm = evaluate(make(p - h), z);
+  Eigen::Matrix<double, N, 1> dF;
+  for (int i = 0; i < N; ++i) dF(i) = (fp[i] - fm[i]) / (2.0 * h);
+  Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu(J);
+  return -lu.solve(dF);
+}
+
+template <class Make, std::size_t NN>
+StepResult<NN> continuation_step(const Make& make, double p, const std::array<double, NN>& z,
+                                 const Eigen::Matrix<double, int(NN), 1>& dzdp, double eps0,
+                                 const std::vector<double>& floor, const StepOptions& opt) {
+  constexpr int N = int(NN);
+  StepResult<NN> r;
+  const std::vector<double> scale = unknown_scale(z, floor);
+  for (double eps = eps0; std::fabs(eps) >= opt.eps_min; eps *= 0.5) {
+    std::array<double, N> zp;
+    for (int k = 0; k < N; ++k) zp[k] = z[k] + eps * dzdp(k);
+    const auto sys = make(p + eps);
+    if (opt.certify) {
+      KantorovichOptions ko;
+      ko.scale = scale;
+      ko.widen_uniqueness = false;
+      const KantorovichResult kr = kantorovich(sys, zp, ko);
+      ++r.tests;
+      if (!kr.certified()) continue;
+      std::array<double, N> zn = zp;
+      const NewtonResult nr = newton(sys, zn, opt.newton);
+      if (!nr.converged) continue;
+      double dist = 0.0;
+      for (int k = 0; k < N; ++k) {
+        const double d = std::exp2(std::round(std::log2(scale[k])));
+        dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
+      }
+      r.ok = true;
+      r.certified = dist <= kr.r0 * (1.0 + 1e-9) + 1e-13;
+      r.r0 = kr.r0;
+      r.eps = eps;
+      r.z = zn;
+      return r;
+    }
+    std::array<double, N> zn = zp;
+    const NewtonResult nr = newton(sys, zn, opt.newton);
+    if (!nr.converged) continue;
+    // A jump far beyond the predictor is a switch of branch: refuse it.
+    double dist = 0.0, move = 0.0;
+    for (int k = 0; k < N; ++k) {
+      const double d = scale[k];
+      dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
+      move = std::max(move, std::fabs(zp[k] - z[k]) / d);
+    }
+    if (dist > 0.5 * move + 1e-3) continue;
+    r.ok = true;
+    r.eps = eps;
+    r.z = zn;
+    return r;
+  }
+  r.singular = true;
+  return r;
+}
+
+}  // namespace catena::workspace

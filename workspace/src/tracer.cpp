@@ -1,0 +1,944 @@
+#include "catena/workspace/tracer.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/kantorovich.hpp"
+#include "catena/workspace/geometry.hpp"
+#include "catena/workspace/regions.hpp"
+#include "catena/workspace/step.hpp"
+
+namespace catena::workspace {
+
+namespace {
+
+constexpr int n = 6;
+constexpr int Q = 3 * n;
+using Qv = std::array<double, Q>;
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The crossing of two arcs on different sheets: one pose, two IK solutions, each with its own
+// leading constraint at its bound (38 x 38: qa, qb, x, y).
+struct CrossingSystem {
+  static constexpr int N = 2 * Q + 2;
+  static constexpr int M = 2 * Q + 2;
+  const CdprModel* model;
+  Limit la, lb;
+  double z;
+  template <class T>
+  void operator()(const std::array<T, N>& u, std::array<T, M>& f) const {
+    const T& x = u[2 * Q];
+    const T& y = u[2 * Q + 1];
+    model->ik_residuals(u.data(), x, y, T(z), f.data());
+    model->ik_residuals(u.data() + Q, x, y, T(z), f.data() + Q);
+    f[2 * Q] = model->limit_residual(la, u.data());
+    f[2 * Q + 1] = model->limit_residual(lb, u.data() + Q);
+  }
+};
+
+// A constraint that can bound the workspace: `violation` <= 0 inside.
+struct Constraint {
+  Leading lead;
+  Limit lim;
+  double sign = 1.0;  // the altitude residual is >= 0 inside
+};
+
+std::vector<double> q_floor(int extra) {
+  std::vector<double> f;
+  for (int i = 0; i < n; ++i) {
+    f.push_back(10.0);  // Fx [N]
+    f.push_back(10.0);  // Fz [N]
+    f.push_back(1.0);   // L0 [m]
+  }
+  for (int k = 0; k < extra; ++k) f.push_back(1.0);
+  return f;
+}
+
+double q_distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (int k = 0; k < Q && k < int(a.size()) && k < int(b.size()); ++k)
+    d = std::max(d, std::fabs(a[k] - b[k]) / std::max({std::fabs(a[k]), std::fabs(b[k]), 1.0}));
+  return d;
+}
+
+// An arc (k = 1 leading constraint, one free coordinate) or a singular curve as a family of square
+// systems in z = (unknowns..., free coordinate), parametrised by the fixed coordinate.
+struct ArcFamily {
+  static constexpr int N = Q + 1;
+  using Sys = BorderSystem<n, 1>;
+  const CdprModel* model;
+  Limit lim;
+  double zc;
+  Sys make(int axis, double fixed, const std::array<double, N>&) const {
+    Eigen::Vector3d C(0.0, 0.0, zc);
+    C[1 - axis] = fixed;
+    return Sys(*model, {lim}, C, axis);
+  }
+  std::vector<double> floor() const { return q_floor(1); }
+};
+
+struct SingularFamily {
+  static constexpr int N = 2 * Q + 1;
+  using Sys = SingularSystem<n>;
+  const CdprModel* model;
+  double zc;
+  Sys make(int axis, double fixed, const std::array<double, N>& z) const {
+    Eigen::Vector3d C(0.0, 0.0, zc);
+    C[1 - axis] = fixed;
+    // c = v / |v|^2 at the current point, so that c . v = 1 there.
+    std::array<double, Q> c;
+    double s = 0.0;
+    for (int k = 0; k < Q; ++k) s += z[Q + k] * z[Q + k];
+    for (int k = 0; k < Q; ++k) c[k] = z[Q + k] / s;
+    return Sys(*model, C, axis, c);
+  }
+  std::vector<double> floor() const {
+    std::vector<double> f = q_floor(0);
+    for (int k = 0; k < Q; ++k) f.push_back(1e-3);
+    f.push_back(1.0);
+    return f;
+  }
+};
+
+class Tracer {
+ public:
+  Tracer(const Robot& robot, const TraceOptions& opt) : opt_(opt) {
+    Robot r = robot;
+    if (opt.ideal)
+      for (Cable& c : r.cables) c.ideal = true;
+    model_ = CdprModel(r, opt.rpy);
+    if (model_.n() != n) throw std::invalid_argument("the tracer handles robots with 6 cables; " + robot.name + " has " + std::to_string(model_.n()));
+    for (int j = 0; j < n; ++j)
+      cons_.push_back({{"tension", j + 1}, {opt.exact_tension ? LimitKind::tension_a : LimitKind::tension_b, j, opt.T}, 1.0});
+    if (std::isfinite(opt.L_max))
+      for (int j = 0; j < n; ++j) cons_.push_back({{"length", j + 1}, {LimitKind::length, j, opt.L_max}, 1.0});
+    if (std::isfinite(opt.h_min))
+      for (int j = 0; j < n; ++j) cons_.push_back({{"altitude", j + 1}, {LimitKind::altitude, j, opt.h_min}, -1.0});
+    sopt_.certify = opt.certified;
+    sopt_.eps_max = opt.step;
+    sopt_.eps_min = opt.certified ? opt.step_min : std::max(opt.step_min, opt.step * 1e-4);
+
+    rep_.robot = robot.name;
+    rep_.cables = n;
+    Slice& s = rep_.slice;
+    s.z = opt.z;
+    const Eigen::Matrix3d R = model_.R;
+    s.orientation.assign({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+    s.T = opt.T;
+    s.start_x = opt.start_x;
+    s.start_y = opt.start_y;
+    s.L_max = std::isfinite(opt.L_max) ? opt.L_max : 0.0;
+    s.has_h = std::isfinite(opt.h_min);
+    s.h = s.has_h ? opt.h_min : 0.0;
+    s.model = opt.ideal ? "ideal" : "sagging";
+    s.tension = opt.exact_tension ? "A" : "B";
+    s.certified = opt.certified;
+    s.step = opt.step;
+    for (const auto& a : model_.A) rep_.anchors.push_back({a.x(), a.y(), a.z()});
+  }
+
+  Report run();
+
+ private:
+  struct Extremal {
+    int branch;
+    int constraint;
+    std::array<double, Q + 1> z;  // (q, free coordinate)
+    int axis;                     // free axis
+    double fixed;
+    std::string dir;
+    bool certified;
+  };
+  struct Seed {  // a singular point to start a singular curve from
+    int branch;
+    double x, y;
+    Qv q;
+    int axis;  // the axis of the motion that met it
+    std::string source;
+  };
+
+  void say(const std::string& stage, const std::string& msg) {
+    if (opt_.progress) opt_.progress(stage, msg);
+  }
+  double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }
+  bool fx_positive(const double* q) const {
+    for (int i = 0; i < n; ++i)
+      if (!(q[3 * i] > 0.0)) return false;
+    return true;
+  }
+  // The first constraint (other than `skip`) that q_new violates, with the fraction of the step
+  // [q_old, q_new] where its violation crosses 0.
+  std::optional<std::pair<int, double>> first_violated(const double* q_old, const double* q_new,
+                                                       const std::set<int>& skip) const {
+    std::optional<std::pair<int, double>> best;
+    for (int c = 0; c < int(cons_.size()); ++c) {
+      if (skip.count(c)) continue;
+      const double vn = violation(c, q_new);
+      if (!(vn > 0.0)) continue;
+      const double vo = std::min(violation(c, q_old), 0.0);
+      const double t = vo == vn ? 1.0 : vo / (vo - vn);
+      if (!best || t < best->second) best = {c, t};
+    }
+    return best;
+  }
+  Vertex make_vertex(double x, double y, const double* u, int nu, bool certified, double residual) const {
+    Vertex v;
+    v.x = x;
+    v.y = y;
+    v.q.assign(u, u + nu);
+    v.certified = certified;
+    v.residual = residual;
+    return v;
+  }
+  template <class S, std::size_t N>
+  double residual_of(const S& sys, const std::array<double, N>& z) const {
+    double r = 0.0;
+    for (double v : evaluate(sys, z)) r = std::max(r, std::fabs(v));
+    return r;
+  }
+
+  std::vector<std::array<double, Q>> start_solutions();
+  void extremal_search(int branch, const Qv& q0, int axis, double sign, std::vector<Extremal>& out,
+                       std::vector<Seed>& seeds);
+  int solve_end_point(int branch, int c_lead, int c_other, const double* q_guess, double x, double y, int arc);
+  int find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const;
+  template <class Fam>
+  std::string follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
+                     int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
+                     std::vector<Seed>* seeds);
+  void trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z, int axis, double fixed,
+                      const std::string& start, bool both_ways, P2 dir, int from_end_point);
+  bool on_traced_arc(int branch, int c, double x, double y, const Qv& q) const;
+  void completion();
+  void crossings(std::vector<Seed>& seeds);
+  void probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seeds);
+  void singular_curves(std::vector<Seed>& seeds);
+  void regions();
+
+  TraceOptions opt_;
+  CdprModel model_;
+  std::vector<Constraint> cons_;
+  StepOptions sopt_;
+  Report rep_;
+  std::map<int, int> arc_constraint_;  // arc id -> constraint index (-1: singular)
+  long tests_ = 0;
+  std::vector<Seed> seeds_;
+};
+
+std::vector<Qv> Tracer::start_solutions() {
+  // TODO(H3 enumeration): all IK solutions, certified; until then the floating-point IK's one.
+  std::vector<Qv> sols;
+  if (auto q = float_ik(model_, opt_.start_x, opt_.start_y, opt_.z)) sols.push_back(*q);
+  rep_.notes.push_back("IK at the start pose: one floating-point solution (Newton from the ideal-cable "
+                       "solution), not a certified enumeration of all solutions");
+  return sols;
+}
+
+void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, std::vector<Extremal>& out,
+                             std::vector<Seed>& seeds) {
+  const std::string dir = std::string(axis == 0 ? "x" : "y") + (sign > 0 ? "+" : "-");
+  const double fixed = axis == 0 ? opt_.start_y : opt_.start_x;
+  auto make = [&](double p) {
+    Eigen::Vector3d C(0.0, 0.0, opt_.z);
+    C[axis] = p;
+    C[1 - axis] = fixed;
+    return BorderSystem<n, 0>(model_, {}, C);
+  };
+  double p = axis == 0 ? opt_.start_x : opt_.start_y;
+  const double p0 = p;
+  Qv q = q0;
+  double eps = opt_.step * 0.25;
+  const std::vector<double> floor = q_floor(0);
+  bool all_certified = true;
+  while (std::fabs(p - p0) < opt_.range) {
+    const auto dq = parameter_derivative(make, p, q);
+    const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, floor, sopt_);
+    tests_ += st.tests;
+    if (!st.ok) {
+      Seed s{branch, axis == 0 ? p : fixed, axis == 0 ? fixed : p, q, axis, "extremal search " + dir};
+      seeds.push_back(s);
+      return;
+    }
+    all_certified = all_certified && st.certified;
+    if (auto hit = first_violated(q.data(), st.z.data(), {})) {
+      const auto [c, t] = *hit;
+      // Land on the arc of constraint c with the moving coordinate free.
+      std::array<double, Q + 1> z;
+      for (int k = 0; k < Q; ++k) z[k] = q[k] + t * (st.z[k] - q[k]);
+      z[Q] = p + t * st.eps;
+      Eigen::Vector3d C(0.0, 0.0, opt_.z);
+      C[1 - axis] = fixed;
+      const BorderSystem<n, 1> arc(model_, {cons_[c].lim}, C, axis);
+      NewtonOptions no;
+      no.damped = true;
+      const NewtonResult nr = newton(arc, z, no);
+      bool ok = nr.converged && fx_positive(z.data());
+      for (int o = 0; ok && o < int(cons_.size()); ++o)
+        if (o != c && violation(o, z.data()) > 1e-9) ok = false;
+      if (ok) {
+        KantorovichOptions ko;
+        ko.scale = unknown_scale(z, q_floor(1));
+        const bool cert = opt_.certified && kantorovich(arc, z, ko).certified();
+        ++tests_;
+        out.push_back({branch, c, z, axis, fixed, dir, cert && all_certified});
+      } else {
+        rep_.notes.push_back("extremal search " + dir + " on branch " + std::to_string(branch) +
+                             ": Newton did not land on the arc of " + cons_[c].lead.kind + " " +
+                             std::to_string(cons_[c].lead.cable));
+      }
+      return;
+    }
+    if (!fx_positive(st.z.data())) return;
+    q = st.z;
+    p += st.eps;
+    eps = std::min(2.0 * std::fabs(st.eps), opt_.step);
+    if (!opt_.certified) eps = opt_.step;
+  }
+}
+
+int Tracer::find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const {
+  const std::string k1 = cons_[c1].lead.kind + std::to_string(cons_[c1].lead.cable);
+  const std::string k2 = cons_[c2].lead.kind + std::to_string(cons_[c2].lead.cable);
+  for (const EndPoint& e : rep_.end_points) {
+    if (e.leading.size() != 2) continue;
+    const std::string e1 = e.leading[0].kind + std::to_string(e.leading[0].cable);
+    const std::string e2 = e.leading[1].kind + std::to_string(e.leading[1].cable);
+    if (!((e1 == k1 && e2 == k2) || (e1 == k2 && e2 == k1))) continue;
+    if (std::hypot(e.x - x, e.y - y) < 1e-6 && q_distance(e.q, q) < 1e-5) return e.id;
+  }
+  return -1;
+}
+
+int Tracer::solve_end_point(int branch, int c_lead, int c_other, const double* q_guess, double x, double y, int arc) {
+  const BorderSystem<n, 2> sys(model_, {cons_[c_lead].lim, cons_[c_other].lim}, Eigen::Vector3d(0, 0, opt_.z));
+  std::array<double, Q + 2> z;
+  std::copy(q_guess, q_guess + Q, z.begin());
+  z[Q] = x;
+  z[Q + 1] = y;
+  NewtonOptions no;
+  no.damped = true;
+  const NewtonResult nr = newton(sys, z, no);
+  if (!nr.converged || !fx_positive(z.data())) return -1;
+  if (std::hypot(z[Q] - x, z[Q + 1] - y) > 4.0 * opt_.step) return -1;
+  for (int o = 0; o < int(cons_.size()); ++o)
+    if (o != c_lead && o != c_other && violation(o, z.data()) > 1e-9) return -1;
+  const std::vector<double> q(z.begin(), z.begin() + Q);
+  int id = find_end_point(c_lead, c_other, z[Q], z[Q + 1], q);
+  if (id < 0) {
+    EndPoint e;
+    e.id = int(rep_.end_points.size());
+    e.branch = branch;
+    e.x = z[Q];
+    e.y = z[Q + 1];
+    e.q = q;
+    e.leading = {cons_[c_lead].lead, cons_[c_other].lead};
+    if (opt_.certified) {
+      KantorovichOptions ko;
+      ko.scale = unknown_scale(z, q_floor(2));
+      e.certified = kantorovich(sys, z, ko).certified();
+      ++tests_;
+    }
+    rep_.end_points.push_back(e);
+    id = e.id;
+  }
+  auto& arcs = rep_.end_points[id].arcs;
+  if (std::find(arcs.begin(), arcs.end(), arc) == arcs.end()) arcs.push_back(arc);
+  return id;
+}
+
+template <class Fam>
+std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
+                           int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
+                           std::vector<Seed>* seeds) {
+  constexpr int N = Fam::N;
+  end_point = -1;
+  const std::vector<double> floor = fam.floor();
+  auto pose = [&](const std::array<double, N>& u, int ax, double fixed) {
+    P2 pt;
+    pt[ax] = u[N - 1];
+    pt[1 - ax] = fixed;
+    return pt;
+  };
+  const P2 first = pose(z, axis, p);
+  const std::vector<double> q_first(z.begin(), z.begin() + Q);
+  Polyline path{first};
+  double eps = opt_.certified ? opt_.step * 0.25 : opt_.step;
+  bool switched = false;
+  for (int it = 0; it < opt_.max_vertices; ++it) {
+    auto make = [&](double pp) { return fam.make(axis, pp, z); };
+    const auto dz = parameter_derivative(make, p, z);
+    P2 t;
+    t[1 - axis] = 1.0;
+    t[axis] = dz(N - 1);
+    const double tn = std::hypot(t[0], t[1]);
+    t = {t[0] / tn, t[1] / tn};
+    double sgn = 1.0;
+    if (t[0] * dir[0] + t[1] * dir[1] < 0.0) sgn = -1.0;
+    if (std::fabs(t[axis]) > std::fabs(t[1 - axis]) && !switched) {
+      // Step along the larger tangent component: the other coordinate becomes the free one.
+      const double free_value = z[N - 1];
+      z[N - 1] = p;
+      p = free_value;
+      axis = 1 - axis;
+      switched = true;
+      --it;
+      continue;
+    }
+    switched = false;
+    const StepResult<N> st = continuation_step(make, p, z, dz, sgn * eps, floor, sopt_);
+    tests_ += st.tests;
+    const P2 here = pose(z, axis, p);
+    if (!st.ok) {
+      if (seeds) {
+        Qv q;
+        std::copy(z.begin(), z.begin() + Q, q.begin());
+        seeds->push_back({branch, here[0], here[1], q, axis, "arc " + std::to_string(arc_id)});
+      }
+      return opt_.certified ? "singular" : "lost";
+    }
+    const P2 next = pose(st.z, axis, p + st.eps);
+    const auto sys_next = fam.make(axis, p + st.eps, z);
+    // Another constraint reached its bound: an end-point (arcs) or the end of the curve.
+    if (auto hit = first_violated(z.data(), st.z.data(), leading)) {
+      const auto [c, tt] = *hit;
+      std::array<double, N> zi;
+      for (int k = 0; k < N; ++k) zi[k] = z[k] + tt * (st.z[k] - z[k]);
+      const P2 pi{here[0] + tt * (next[0] - here[0]), here[1] + tt * (next[1] - here[1])};
+      if constexpr (N == Q + 1) {
+        const int e = solve_end_point(branch, *leading.begin(), c, zi.data(), pi[0], pi[1], arc_id);
+        if (e >= 0) {
+          const EndPoint& ep = rep_.end_points[e];
+          out.push_back(make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0));
+          end_point = e;
+          return "end-point";
+        }
+      }
+      out.push_back(make_vertex(pi[0], pi[1], zi.data(), N - 1, false, residual_of(sys_next, zi)));
+      return "bound";
+    }
+    if (!fx_positive(st.z.data())) return "bound";
+    // Closure: back at the first vertex, on the same IK solution.
+    if (closes_loop(path, next, 0.75 * std::max(std::fabs(st.eps), 1e-3)) &&
+        q_distance(std::vector<double>(st.z.begin(), st.z.begin() + Q), q_first) < 0.05) {
+      return "closed";  // the caller closes the polyline with the first vertex
+    }
+    out.push_back(make_vertex(next[0], next[1], st.z.data(), N - 1, st.certified, residual_of(sys_next, st.z)));
+    path.push_back(next);
+    dir = unit_tangent(here, next);
+    z = st.z;
+    p += st.eps;
+    eps = opt_.certified ? std::min(2.0 * std::fabs(st.eps), opt_.step) : opt_.step;
+    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return "range";
+  }
+  return "steps";
+}
+
+bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) const {
+  const std::vector<double> qv(q.begin(), q.end());
+  for (const Arc& a : rep_.arcs) {
+    if (a.branch != branch || arc_constraint_.at(a.id) != c) continue;
+    for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
+      const Vertex& u = a.vertices[k];
+      const Vertex& w = a.vertices[k + 1];
+      if (distance_to_segment({x, y}, {u.x, u.y}, {w.x, w.y}) < 0.5 * opt_.step + 1e-6 && q_distance(u.q, qv) < 0.1)
+        return true;
+    }
+  }
+  return false;
+}
+
+void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z0, int axis, double fixed,
+                            const std::string& start, bool both_ways, P2 dir, int from_end_point) {
+  const ArcFamily fam{&model_, cons_[c].lim, opt_.z};
+  Arc arc;
+  arc.id = int(rep_.arcs.size());
+  arc.branch = branch;
+  arc.kind = cons_[c].lead.kind;
+  arc.leading = {cons_[c].lead};
+  arc.start = start;
+  arc_constraint_[arc.id] = c;
+  P2 p0;
+  p0[axis] = z0[Q];
+  p0[1 - axis] = fixed;
+  const Vertex v0 = make_vertex(p0[0], p0[1], z0.data(), Q, false, residual_of(fam.make(axis, fixed, z0), z0));
+  std::vector<Vertex> fwd, bwd;
+  int e_f = -1, e_b = -1;
+  arc.stop_forward = follow(fam, z0, axis, fixed, dir, arc.id, branch, {c}, fwd, e_f, &seeds_);
+  if (arc.stop_forward == "closed") {
+    arc.closed = true;
+    arc.stop_backward = "closed";
+  } else if (both_ways) {
+    arc.stop_backward = follow(fam, z0, axis, fixed, {-dir[0], -dir[1]}, arc.id, branch, {c}, bwd, e_b, &seeds_);
+  } else {
+    arc.stop_backward = from_end_point >= 0 ? "end-point" : "start";
+    e_b = from_end_point;
+  }
+  std::reverse(bwd.begin(), bwd.end());
+  arc.vertices = bwd;
+  arc.vertices.push_back(v0);
+  arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
+  if (arc.closed) arc.vertices.push_back(v0);
+  if (e_b >= 0) arc.end_points.push_back(e_b);
+  if (e_f >= 0) arc.end_points.push_back(e_f);
+  if (from_end_point >= 0) {
+    auto& arcs = rep_.end_points[from_end_point].arcs;
+    if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
+  }
+  say("continuation", "arc " + std::to_string(arc.id) + " " + arc.kind + " " + std::to_string(cons_[c].lead.cable) +
+                          " (branch " + std::to_string(branch) + "): " + std::to_string(arc.vertices.size()) +
+                          " vertices, stops " + arc.stop_forward + " / " + arc.stop_backward);
+  rep_.arcs.push_back(std::move(arc));
+}
+
+void Tracer::completion() {
+  for (std::size_t i = 0; i < rep_.end_points.size() && int(rep_.arcs.size()) < opt_.max_arcs; ++i) {
+    EndPoint e = rep_.end_points[i];
+    if (e.used_as_start) continue;
+    rep_.end_points[i].used_as_start = true;
+    for (int side = 0; side < 2; ++side) {
+      const Leading& l = e.leading[side];
+      const Leading& other = e.leading[1 - side];
+      int c = -1, co = -1;
+      for (int k = 0; k < int(cons_.size()); ++k) {
+        if (cons_[k].lead.kind == l.kind && cons_[k].lead.cable == l.cable) c = k;
+        if (cons_[k].lead.kind == other.kind && cons_[k].lead.cable == other.cable) co = k;
+      }
+      // Already an arc of this constraint through this end-point?
+      bool have = false;
+      for (int a : rep_.end_points[i].arcs)
+        if (arc_constraint_.at(a) == c) have = true;
+      if (have) continue;
+      // Leave along the arc of c on the side where the other constraint is satisfied.
+      std::array<double, Q + 1> z;
+      std::copy(e.q.begin(), e.q.end(), z.begin());
+      z[Q] = e.x;  // x free, y fixed
+      const ArcFamily fam{&model_, cons_[c].lim, opt_.z};
+      auto make = [&](double pp) { return fam.make(0, pp, z); };
+      const auto dz = parameter_derivative(make, e.y, z);
+      std::array<double, Q + 1> zp = z, zm = z;
+      const double h = 1e-4;
+      for (int k = 0; k < Q + 1; ++k) {
+        zp[k] += h * dz(k);
+        zm[k] -= h * dz(k);
+      }
+      const double slope = violation(co, zp.data()) - violation(co, zm.data());
+      const double s = slope < 0 ? 1.0 : -1.0;  // direction of increasing y when s > 0
+      P2 dir{s * dz(Q), s * 1.0};
+      const double dn = std::hypot(dir[0], dir[1]);
+      dir = {dir[0] / dn, dir[1] / dn};
+      say("completion", "end-point " + std::to_string(e.id) + " starts the arc of " + l.kind + " " + std::to_string(l.cable));
+      trace_arc_from(e.branch, c, z, 0, e.y, "end-point " + std::to_string(e.id), false, dir, e.id);
+      if (int(rep_.arcs.size()) >= opt_.max_arcs) {
+        rep_.notes.push_back("completion stopped at max_arcs = " + std::to_string(opt_.max_arcs));
+        break;
+      }
+    }
+  }
+}
+
+void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seeds) {
+  const double T2 = opt_.T * opt_.T;
+  for (int axis = 0; axis < 2; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      Probe pr;
+      pr.arc = cr.arcs[side];
+      pr.direction = std::string(axis == 0 ? "x" : "y") + (sign > 0 ? "+" : "-");
+      const double fixed = axis == 0 ? cr.y : cr.x;
+      auto make = [&](double p) {
+        Eigen::Vector3d C(0.0, 0.0, opt_.z);
+        C[axis] = p;
+        C[1 - axis] = fixed;
+        return BorderSystem<n, 0>(model_, {}, C);
+      };
+      auto record = [&](double s, const Qv& q) {
+        std::vector<double> H;
+        for (int j = 0; j < n; ++j) {
+          const double v = opt_.exact_tension ? tension_a_sq(q[3 * j], q[3 * j + 1], q[3 * j + 2], model_.cable[j].w)
+                                              : tension_b_sq(q[3 * j], q[3 * j + 1]);
+          H.push_back(v / T2);
+        }
+        pr.s.push_back(s);
+        pr.H.push_back(H);
+      };
+      const double p0 = axis == 0 ? cr.x : cr.y;
+      double p = p0;
+      Qv q = q0;
+      record(0.0, q);
+      pr.stop = "range";
+      double eps = 0.02;
+      StepOptions so = sopt_;
+      so.eps_max = 0.1;
+      while (std::fabs(p - p0) < 3.0) {
+        const auto dq = parameter_derivative(make, p, q);
+        const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, q_floor(0), so);
+        tests_ += st.tests;
+        if (!st.ok) {
+          pr.stop = "singular";
+          seeds.push_back({cr.branches[side], axis == 0 ? p : fixed, axis == 0 ? fixed : p, q, axis,
+                           "crossing " + std::to_string(cr.id) + " probe " + pr.direction + " on arc " +
+                               std::to_string(cr.arcs[side])});
+          break;
+        }
+        q = st.z;
+        p += st.eps;
+        record(std::fabs(p - p0), q);
+        if (*std::max_element(pr.H.back().begin(), pr.H.back().end()) > 2.0) {
+          pr.stop = "outside";
+          break;
+        }
+        eps = std::min(2.0 * std::fabs(st.eps), 0.1);
+      }
+      cr.probes.push_back(std::move(pr));
+    }
+}
+
+void Tracer::crossings(std::vector<Seed>& seeds) {
+  for (std::size_t a = 0; a < rep_.arcs.size(); ++a)
+    for (std::size_t b = a + 1; b < rep_.arcs.size(); ++b) {
+      const Arc& A = rep_.arcs[a];
+      const Arc& B = rep_.arcs[b];
+      if (A.kind == "singular" || B.kind == "singular") continue;
+      Polyline pa, pb;
+      for (const Vertex& v : A.vertices) pa.push_back({v.x, v.y});
+      for (const Vertex& v : B.vertices) pb.push_back({v.x, v.y});
+      for (const PolylineHit& h : polyline_crossings(pa, pb)) {
+        // Arcs that meet at a shared end-point are not crossings.
+        bool at_end = false;
+        for (const EndPoint& e : rep_.end_points)
+          if (std::hypot(e.x - h.p[0], e.y - h.p[1]) < 1e-6) at_end = true;
+        if (at_end) continue;
+        Crossing cr;
+        cr.id = int(rep_.crossings.size());
+        cr.x = h.p[0];
+        cr.y = h.p[1];
+        cr.arcs = {A.id, B.id};
+        cr.branches = {A.branch, B.branch};
+        std::vector<double> qa(Q), qb(Q);
+        for (int k = 0; k < Q; ++k) {
+          qa[k] = A.vertices[h.i].q[k] + h.t * (A.vertices[h.i + 1].q[k] - A.vertices[h.i].q[k]);
+          qb[k] = B.vertices[h.j].q[k] + h.u * (B.vertices[h.j + 1].q[k] - B.vertices[h.j].q[k]);
+        }
+        const int ca = arc_constraint_.at(A.id), cb = arc_constraint_.at(B.id);
+        if (q_distance(qa, qb) < 1e-3) {
+          rep_.notes.push_back("arcs " + std::to_string(A.id) + " and " + std::to_string(B.id) +
+                               " cross with the same IK solution: an end-point the continuation missed");
+          cr.q = {qa, qb};
+          rep_.crossings.push_back(cr);
+          continue;
+        }
+        const CrossingSystem sys{&model_, cons_[ca].lim, cons_[cb].lim, opt_.z};
+        std::array<double, CrossingSystem::N> u;
+        std::copy(qa.begin(), qa.end(), u.begin());
+        std::copy(qb.begin(), qb.end(), u.begin() + Q);
+        u[2 * Q] = cr.x;
+        u[2 * Q + 1] = cr.y;
+        NewtonOptions no;
+        no.damped = true;
+        const NewtonResult nr = newton(sys, u, no);
+        if (nr.converged && std::hypot(u[2 * Q] - cr.x, u[2 * Q + 1] - cr.y) < 2.0 * opt_.step) {
+          cr.solved = true;
+          cr.x = u[2 * Q];
+          cr.y = u[2 * Q + 1];
+          qa.assign(u.begin(), u.begin() + Q);
+          qb.assign(u.begin() + Q, u.begin() + 2 * Q);
+          if (opt_.certified) {
+            std::vector<double> fl = q_floor(0), fl2 = q_floor(2);
+            fl.insert(fl.end(), fl2.begin(), fl2.end());
+            KantorovichOptions ko;
+            ko.scale = unknown_scale(u, fl);
+            cr.certified = kantorovich(sys, u, ko).certified();
+            ++tests_;
+          }
+        }
+        cr.q = {qa, qb};
+        say("crossings", "arcs " + std::to_string(A.id) + " x " + std::to_string(B.id) + " at (" + std::to_string(cr.x) +
+                             ", " + std::to_string(cr.y) + ")" + (cr.certified ? " certified" : ""));
+        for (int side = 0; side < 2; ++side) {
+          Qv q;
+          std::copy(cr.q[side].begin(), cr.q[side].end(), q.begin());
+          probe(cr, side, q, seeds);
+        }
+        rep_.crossings.push_back(std::move(cr));
+      }
+    }
+}
+
+void Tracer::singular_curves(std::vector<Seed>& seeds) {
+  const SingularFamily fam{&model_, opt_.z};
+  for (const Seed& s : seeds) {
+    if (int(rep_.arcs.size()) >= opt_.max_arcs) break;
+    // Kernel of J_q at the last regular point: the starting v.
+    const double fixed = s.axis == 0 ? s.y : s.x;
+    Eigen::Vector3d C(s.x, s.y, opt_.z);
+    Eigen::Matrix<double, Q, 1> f;
+    Eigen::Matrix<double, Q, Q> J;
+    evaluate_with_jacobian(BorderSystem<n, 0>(model_, {}, C), s.q, f, J);
+    Eigen::JacobiSVD<Eigen::Matrix<double, Q, Q>> svd(J, Eigen::ComputeFullV);
+    const Eigen::Matrix<double, Q, 1> v = svd.matrixV().col(Q - 1);
+    std::array<double, SingularFamily::N> z;
+    for (int k = 0; k < Q; ++k) {
+      z[k] = s.q[k];
+      z[Q + k] = v(k);
+    }
+    z[2 * Q] = s.axis == 0 ? s.x : s.y;
+    const auto sys = fam.make(s.axis, fixed, z);
+    NewtonOptions no;
+    no.damped = true;
+    no.max_iterations = 60;
+    const NewtonResult nr = newton(sys, z, no);
+    SingularPoint sp;
+    sp.id = int(rep_.singular_points.size());
+    sp.branch = s.branch;
+    sp.x = s.x;
+    sp.y = s.y;
+    sp.q.assign(s.q.begin(), s.q.end());
+    sp.source = s.source;
+    P2 at{s.x, s.y};
+    at[s.axis] = z[2 * Q];
+    const bool landed = nr.converged && std::hypot(at[0] - s.x, at[1] - s.y) < 0.5 && fx_positive(z.data());
+    if (!landed) {
+      rep_.singular_points.push_back(sp);
+      rep_.notes.push_back("singular point " + std::to_string(sp.id) + " (" + s.source +
+                           "): the augmented system did not converge; no singular curve traced from it");
+      continue;
+    }
+    sp.on_curve = true;
+    sp.x = at[0];
+    sp.y = at[1];
+    sp.q.assign(z.begin(), z.begin() + 2 * Q);
+    rep_.singular_points.push_back(sp);
+    // Already on a traced singular curve?
+    bool known = false;
+    for (const Arc& a : rep_.arcs) {
+      if (a.kind != "singular") continue;
+      for (std::size_t k = 0; k + 1 < a.vertices.size() && !known; ++k)
+        if (distance_to_segment(at, {a.vertices[k].x, a.vertices[k].y}, {a.vertices[k + 1].x, a.vertices[k + 1].y}) <
+                opt_.step && q_distance(a.vertices[k].q, sp.q) < 0.1)
+          known = true;
+    }
+    if (known) continue;
+    Arc arc;
+    arc.id = int(rep_.arcs.size());
+    arc.branch = s.branch;
+    arc.kind = "singular";
+    arc.leading = {{"singular", 0}};
+    arc.start = "singular " + std::to_string(sp.id);
+    arc_constraint_[arc.id] = -1;
+    const Vertex v0 = make_vertex(at[0], at[1], z.data(), 2 * Q, false, residual_of(sys, z));
+    // Initial direction: the curve's tangent, either way.
+    auto make = [&](double pp) { return fam.make(s.axis, pp, z); };
+    const auto dz = parameter_derivative(make, fixed, z);
+    P2 dir;
+    dir[1 - s.axis] = 1.0;
+    dir[s.axis] = dz(2 * Q);
+    const double dn = std::hypot(dir[0], dir[1]);
+    dir = {dir[0] / dn, dir[1] / dn};
+    std::vector<Vertex> fwd, bwd;
+    int e1, e2;
+    arc.stop_forward = follow(fam, z, s.axis, fixed, dir, arc.id, s.branch, {}, fwd, e1, nullptr);
+    if (arc.stop_forward == "closed") {
+      arc.closed = true;
+      arc.stop_backward = "closed";
+    } else {
+      arc.stop_backward = follow(fam, z, s.axis, fixed, {-dir[0], -dir[1]}, arc.id, s.branch, {}, bwd, e2, nullptr);
+    }
+    std::reverse(bwd.begin(), bwd.end());
+    arc.vertices = bwd;
+    arc.vertices.push_back(v0);
+    arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
+    if (arc.closed) arc.vertices.push_back(v0);
+    say("singular", "curve " + std::to_string(arc.id) + " from " + s.source + ": " + std::to_string(arc.vertices.size()) +
+                        " vertices, stops " + arc.stop_forward + " / " + arc.stop_backward);
+    rep_.arcs.push_back(std::move(arc));
+  }
+}
+
+void Tracer::regions() {
+  RegionInput in;
+  for (const Arc& a : rep_.arcs) {
+    Polyline p;
+    std::vector<std::vector<double>> qs;
+    for (const Vertex& v : a.vertices) {
+      p.push_back({v.x, v.y});
+      qs.push_back(std::vector<double>(v.q.begin(), v.q.begin() + Q));
+    }
+    // Curves that stop at a bound end near, not on, the arc they meet: overshoot a little so that
+    // the faces close.
+    auto extend = [&](bool at_end) {
+      if (p.size() < 2) return;
+      const P2 a0 = at_end ? p[p.size() - 2] : p[1];
+      P2& b0 = at_end ? p.back() : p.front();
+      const P2 t = unit_tangent(a0, b0);
+      b0 = {b0[0] + 1e-3 * t[0], b0[1] + 1e-3 * t[1]};
+    };
+    if (a.stop_forward == "bound") extend(true);
+    if (a.stop_backward == "bound") extend(false);
+    in.curves.push_back(p);
+    in.q.push_back(qs);
+    in.curve_arc.push_back(a.id);
+  }
+  in.feasible = [this](double x, double y, const std::vector<double>& qv) {
+    return fx_positive(qv.data()) && [&] {
+      for (int c = 0; c < int(cons_.size()); ++c)
+        if (violation(c, qv.data()) > 0.0) return false;
+      (void)x;
+      (void)y;
+      return true;
+    }();
+  };
+  in.ik_from = [this](double x0, double y0, const std::vector<double>& q0, double x1, double y1,
+                      std::vector<double>& q1) {
+    Qv q;
+    std::copy(q0.begin(), q0.begin() + Q, q.begin());
+    const double d = std::hypot(x1 - x0, y1 - y0);
+    const int m = std::max(1, int(std::ceil(d / 0.05)));
+    for (int k = 1; k <= m; ++k) {
+      const double t = double(k) / m;
+      const BorderSystem<n, 0> ik(model_, {}, Eigen::Vector3d(x0 + t * (x1 - x0), y0 + t * (y1 - y0), opt_.z));
+      const Qv before = q;
+      const NewtonResult r = newton(ik, q);
+      if (!r.converged || q_distance(std::vector<double>(q.begin(), q.end()), std::vector<double>(before.begin(), before.end())) > 0.2)
+        return false;
+    }
+    q1.assign(q.begin(), q.end());
+    return true;
+  };
+  in.threads = opt_.threads;
+  RegionOutput out = build_regions(in);
+  rep_.regions = out.regions;
+  rep_.union_area = out.union_area;
+  rep_.counts["faces"] = out.faces;
+  rep_.notes.push_back("regions: faces of the arrangement of all arcs, classified by floating-point IK "
+                       "continuation from arc vertices (not certified)");
+}
+
+Report Tracer::run() {
+  const auto t_all = Clock::now();
+  // ---- III-A: extremal poses ----
+  auto t0 = Clock::now();
+  const std::vector<Qv> sols = start_solutions();
+  std::vector<int> branches;
+  for (int k = 0; k < int(sols.size()); ++k) {
+    bool inside = fx_positive(sols[k].data());
+    for (int c = 0; c < int(cons_.size()); ++c)
+      if (violation(c, sols[k].data()) > 0.0) inside = false;
+    if (inside) branches.push_back(k);
+  }
+  rep_.counts["ik_solutions"] = long(sols.size());
+  rep_.counts["branches"] = long(branches.size());
+  if (branches.empty()) {
+    std::ostringstream os;
+    os << "start pose (" << opt_.start_x << ", " << opt_.start_y << ") is outside the workspace";
+    if (sols.empty()) os << " (no IK solution found there)";
+    else os << " (no IK solution there with every constraint within its bound and Fx > 0)";
+    throw std::invalid_argument(os.str());
+  }
+  struct Task {
+    int branch, axis;
+    double sign;
+  };
+  std::vector<Task> tasks;
+  for (int k : branches)
+    for (int axis = 0; axis < 2; ++axis)
+      for (double sign : {1.0, -1.0}) tasks.push_back({k, axis, sign});
+  std::vector<std::vector<Extremal>> found(tasks.size());
+  std::vector<std::vector<Seed>> found_seeds(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    extremal_search(tasks[i].branch, sols[tasks[i].branch], tasks[i].axis, tasks[i].sign, found[i], found_seeds[i]);
+  std::vector<Extremal> extremal;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    extremal.insert(extremal.end(), found[i].begin(), found[i].end());
+    seeds_.insert(seeds_.end(), found_seeds[i].begin(), found_seeds[i].end());
+  }
+  {
+    std::string lead;
+    for (const Extremal& e : extremal) lead += " " + e.dir + ":" + cons_[e.constraint].lead.kind + std::to_string(cons_[e.constraint].lead.cable);
+    say("extremal", std::to_string(extremal.size()) + " extremal poses:" + lead);
+  }
+  rep_.counts["extremal_poses"] = long(extremal.size());
+  rep_.timings["extremal"] = seconds_since(t0);
+
+  // ---- III-B: continuation from the extremal poses ----
+  t0 = Clock::now();
+  for (const Extremal& e : extremal) {
+    Qv q;
+    std::copy(e.z.begin(), e.z.begin() + Q, q.begin());
+    P2 at;
+    at[e.axis] = e.z[Q];
+    at[1 - e.axis] = e.fixed;
+    if (on_traced_arc(e.branch, e.constraint, at[0], at[1], q)) {
+      say("continuation", "extremal pose " + e.dir + " lies on an arc already traced");
+      continue;
+    }
+    P2 dir{0.0, 0.0};
+    dir[1 - e.axis] = 1.0;  // either way: the first step follows the tangent
+    trace_arc_from(e.branch, e.constraint, e.z, e.axis, e.fixed, "extremal " + e.dir + (e.certified ? "" : " (uncertified)"),
+                   true, dir, -1);
+  }
+  rep_.counts["first_arcs"] = long(rep_.arcs.size());
+  rep_.timings["continuation"] = seconds_since(t0);
+
+  // ---- III-C: completion from the end-points ----
+  t0 = Clock::now();
+  completion();
+  rep_.timings["completion"] = seconds_since(t0);
+  const int border_arcs = int(rep_.arcs.size());
+
+  // ---- III-D: crossings ----
+  t0 = Clock::now();
+  if (opt_.crossings) crossings(seeds_);
+  rep_.timings["crossings"] = seconds_since(t0);
+
+  // ---- singular curves ----
+  t0 = Clock::now();
+  if (opt_.singular_curves) singular_curves(seeds_);
+  else
+    for (const Seed& s : seeds_) {
+      SingularPoint sp{int(rep_.singular_points.size()), s.branch, s.x, s.y, std::vector<double>(s.q.begin(), s.q.end()), s.source, false};
+      rep_.singular_points.push_back(sp);
+    }
+  rep_.timings["singular"] = seconds_since(t0);
+
+  // ---- regions ----
+  t0 = Clock::now();
+  if (opt_.regions) regions();
+  rep_.timings["regions"] = seconds_since(t0);
+  rep_.timings["total"] = seconds_since(t_all);
+
+  long vertices = 0, certified = 0;
+  for (const Arc& a : rep_.arcs)
+    for (const Vertex& v : a.vertices) {
+      ++vertices;
+      certified += v.certified;
+    }
+  rep_.counts["arcs"] = long(rep_.arcs.size());
+  rep_.counts["border_arcs"] = border_arcs;
+  rep_.counts["singular_curves"] = long(rep_.arcs.size()) - border_arcs;
+  rep_.counts["vertices"] = vertices;
+  rep_.counts["certified_vertices"] = certified;
+  rep_.counts["end_points"] = long(rep_.end_points.size());
+  rep_.counts["crossings"] = long(rep_.crossings.size());
+  rep_.counts["singular_points"] = long(rep_.singular_points.size());
+  rep_.counts["regions"] = long(rep_.regions.size());
+  rep_.counts["kantorovich_tests"] = tests_;
+  if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
+  return rep_;
+}
+
+}  // namespace
+
+Report trace(const Robot& robot, const TraceOptions& opt) {
+  Tracer t(robot, opt);
+  return t.run();
+}
+
+}  // namespace catena::workspace
