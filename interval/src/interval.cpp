@@ -11,8 +11,9 @@ double mid(const Interval& x) {
   if (x.is_empty()) return std::numeric_limits<double>::quiet_NaN();
   const double a = x.lo(), b = x.hi();
   if (a == -kInf && b == kInf) return 0.0;
-  if (a == -kInf) return b > 0.0 ? 0.0 : (b == -kMax ? b : std::min(2.0 * b - 1.0, -kMax / 2));
-  if (b == kInf) return a < 0.0 ? 0.0 : (a == kMax ? a : std::max(2.0 * a + 1.0, kMax / 2));
+  // Half-lines: a finite point well inside (2b - 1 does not overflow for b >= -max / 2).
+  if (a == -kInf) return b > 0.0 ? 0.0 : b < -kMax / 2 ? b : 2.0 * b - 1.0;
+  if (b == kInf) return a < 0.0 ? 0.0 : a > kMax / 2 ? a : 2.0 * a + 1.0;
   const double m = 0.5 * a + 0.5 * b;  // no overflow; may round, clamp back inside X
   return std::clamp(m, a, b);
 }

@@ -49,6 +49,12 @@ class Exact {
     const bool hi_ok = chi < 0 || (chi == 0 && ternary_ >= 0);
     return lo_ok && hi_ok;
   }
+  // Is the exact value in [lo, hi] (MPFR bounds of at most 256 bits)?
+  bool inside(mpfr_srcptr lo, mpfr_srcptr hi) const {
+    if (is_nan() || !mpfr_lessequal_p(lo, hi)) return false;
+    const int clo = mpfr_cmp(v_, lo), chi = mpfr_cmp(v_, hi);
+    return (clo > 0 || (clo == 0 && ternary_ <= 0)) && (chi < 0 || (chi == 0 && ternary_ >= 0));
+  }
   double approx() const { return mpfr_get_d(v_, MPFR_RNDN); }
 
   void eval(Mpfr1 f, double x) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <type_traits>
 
 #include "catena/interval/interval.hpp"
 
@@ -53,6 +54,33 @@ auto mag(const Eigen::MatrixBase<Derived>& m) {
 template <class D1, class D2>
 auto hull(const Eigen::MatrixBase<D1>& a, const Eigen::MatrixBase<D2>& b) {
   return a.binaryExpr(b, [](const Interval& x, const Interval& y) { return hull(x, y); }).eval();
+}
+// Entrywise containment: every entry of b (or the point p) lies in the entry of a.
+template <class D1, class D2>
+bool subset(const Eigen::MatrixBase<D1>& b, const Eigen::MatrixBase<D2>& a) {
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      if (!subset(b(i, j), a(i, j))) return false;
+  return true;
+}
+template <class D1, class D2>
+  requires std::is_same_v<typename D2::Scalar, double>
+bool contains(const Eigen::MatrixBase<D1>& a, const Eigen::MatrixBase<D2>& p) {
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      if (!contains(a(i, j), p(i, j))) return false;
+  return true;
+}
+// An upper bound of the Euclidean norm of an interval vector (or Frobenius norm of a matrix).
+template <class Derived>
+double norm2_upper(const Eigen::MatrixBase<Derived>& m) {
+  double s = 0.0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      const double a = mag(m(i, j));
+      s = rounding::add_up(s, rounding::mul_up(a, a));
+    }
+  return rounding::sqrt_up(s);
 }
 // An upper bound of the infinity norm of an interval matrix (max row sum of magnitudes).
 template <class Derived>
