@@ -1,6 +1,9 @@
 # The CDPR: robot files, the templated kineto-static model, its residual systems and the IK.
 add_library(catena_robots STATIC
   src/robot.cpp
+  src/ik.cpp
+  src/minmax.cpp
+  src/ik_enumeration.cpp
 )
 add_library(catena::robots ALIAS catena_robots)
 target_include_directories(catena_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,75 @@
+// Certified enumeration of every IK solution of a 6-cable robot at one pose.
+//
+//   enumerate_ik(model, C, T, options) -> IkEnumeration
+// Every solution q = (Fx_i, Fz_i, L0_i) of the 18 x 18 IK with Fx_i in (0, T], Fz_i in [-T, T],
+// H_i = Fx_i^2 + Fz_i^2 <= T^2 and L0_i in [L_min, L_max] lies in one of the returned boxes:
+// a certified box holds exactly one IK solution (Krawczyk on the full IkSystem<6>) and it is
+// admissible; an undecided box may hold solutions (not decided at the minimal width, or a
+// certified solution whose admissibility sits on a limit, e.g. H_i = T^2 within its box).
+//
+// How (the structure of the problem, not 18-dimensional bisection):
+//  1. One cable: for a fixed L0 the map (Fx, Fz) -> B has a symmetric positive definite Jacobian
+//     on Fx > 0 (model.md), so it is injective and at most one force joins A_i to B_i: the
+//     solutions of cable i form a curve F_i(L0). We cover L0 in [L_lo_i, L_max] by pieces, each
+//     with an enclosure of the curve certified by a parametric 2 x 2 Krawczyk (unique F in the
+//     box for every L0 of the piece). Below L_lo_i no force of tension <= the domain's bound can
+//     stretch the cable to the chord: |B - A| <= L0 (1 + max tension / EA0). Pieces that violate
+//     the limits for certain are dropped.
+//  2. The six equilibrium equations are linear in the forces: W F + c = 0. The search runs in
+//     the six lengths L0 only: a box of lengths gives force enclosures from the pieces, the
+//     equilibrium prunes and contracts them (linear forward-backward), and a 6 x 6 interval
+//     Newton on G(L) = W F(L) + c, with dF_i/dL0 = -J_F^-1 dg/dL0 enclosed over the box, proves
+//     that a box holds exactly one solution.
+//  3. Each such solution is polished by Newton and certified on the full IkSystem<6> (Krawczyk,
+//     eps-inflation); its enclosure must lie in the box of lengths that held it.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "catena/interval/interval.hpp"
+#include "catena/robots/model.hpp"
+
+namespace catena {
+
+struct IkEnumerationOptions {
+  double L_min = 0.0;        // [m]
+  double L_max = 100.0;      // [m]
+  int threads = 1;
+  double min_width = 1e-9;   // a box of lengths narrower than this (relative) is undecided
+  long max_boxes = 5'000'000;
+};
+
+struct CertifiedIk {
+  std::array<Interval, 18> box;  // exactly one IK solution, admissible
+  std::array<double, 18> q{};    // the Newton point it was certified from
+  double width = 0.0;            // largest width of the box
+};
+
+struct UndecidedIk {
+  std::array<Interval, 18> box;  // forces from the curve enclosures, lengths from the search
+  std::string reason;
+};
+
+struct IkEnumerationStats {
+  long boxes = 0;              // boxes of lengths processed
+  long pieces = 0;             // certified curve pieces, all cables
+  int candidates = 0;          // boxes proved to hold one solution of the reduced system
+  double seconds = 0.0;        // total
+  double seconds_curves = 0.0; // of which the one-cable curves
+  bool truncated = false;
+};
+
+struct IkEnumeration {
+  std::vector<CertifiedIk> solutions;  // sorted by the box's lower bounds
+  std::vector<UndecidedIk> undecided;
+  IkEnumerationStats stats;
+};
+
+// T: the tension limit [N]. The model must have 6 non-ideal cables.
+IkEnumeration enumerate_ik(const CdprModel& model, const Eigen::Vector3d& C, double T,
+                           const IkEnumerationOptions& opt = {});
+
+}  // namespace catena

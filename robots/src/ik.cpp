@@ -1,0 +1,336 @@
+// Floating-point IK: ideal-cable start, Newton, KINSOL fallback; Ipopt min-max for n > 6.
+#include "catena/robots/ik.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/kinsol.hpp"
+#include "catena/solvers/newton.hpp"
+#include "minmax.hpp"
+
+namespace catena {
+
+namespace {
+
+std::string pose_text(const Eigen::Vector3d& C) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "pose (" << C.x() << "," << C.y() << "," << C.z() << ")";
+  return os.str();
+}
+
+[[noreturn]] void outside(const Eigen::Vector3d& C, const std::string& why) {
+  throw PoseOutsideWorkspace(pose_text(C) + " is outside the workspace: " + why);
+}
+
+// Columns [e_i; r_i x e_i] with e_i the unit vector from B_i to A_i: the wrench of a unit
+// ideal tension on the platform.
+Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& m, const Eigen::Vector3d& C) {
+  Eigen::MatrixXd W(6, m.n());
+  for (int i = 0; i < m.n(); ++i) {
+    const Eigen::Vector3d e = (m.A[i] - (C + m.r[i])).normalized();
+    W.block<3, 1>(0, i) = e;
+    W.block<3, 1>(3, i) = m.r[i].cross(e);
+  }
+  return W;
+}
+
+// Straight cables with tensions t: (Fx, Fz) = t (d, h)/L along B - A, L0 = L. A slack or
+// pushing ideal cable starts with a small positive tension: the sagging model needs Fx > 0.
+std::vector<double> q_from_tensions(const CdprModel& m, const Eigen::Vector3d& C,
+                                    Eigen::VectorXd t) {
+  std::vector<double> q(3 * m.n());
+  const double t_min = 1e-2 * m.weight() / m.n();
+  for (int i = 0; i < m.n(); ++i) {
+    t(i) = std::max(t(i), t_min);
+    const Eigen::Vector3d D = C + m.r[i] - m.A[i];
+    const double d = D.head<2>().norm(), L = D.norm();
+    q[3 * i] = t(i) * d / L;
+    q[3 * i + 1] = t(i) * D.z() / L;
+    q[3 * i + 2] = L;
+  }
+  return q;
+}
+
+// The ideal tensions minimising the largest one: min s, W t = -wrench, 0 <= t_i <= s.
+Eigen::VectorXd ideal_minmax_tensions(const CdprModel& m, const Eigen::Vector3d& C) {
+  const int n = m.n();
+  const Eigen::MatrixXd W = ideal_wrench_matrix(m, C);
+  Eigen::Matrix<double, 6, 1> rhs;
+  rhs << -m.f_ext, -m.m_ext;
+  const double scale = m.weight();
+  detail::MinMaxProblem p;
+  p.nz = n + 1;
+  p.ng = 6 + n;
+  p.linear = true;
+  p.z_lo.assign(n + 1, 0.0);
+  p.z_hi.assign(n + 1, 1e19);
+  p.g_lo.assign(p.ng, 0.0);
+  p.g_hi.assign(p.ng, 0.0);
+  for (int i = 0; i < n; ++i) p.g_lo[6 + i] = -1e19;  // t_i - s <= 0
+  p.g = [&](const double* z, double* g) {
+    Eigen::Map<const Eigen::VectorXd> t(z, n);
+    const Eigen::VectorXd wt = W * t - rhs / scale;
+    for (int k = 0; k < 6; ++k) g[k] = wt(k);
+    for (int i = 0; i < n; ++i) g[6 + i] = z[i] - z[n];
+  };
+  p.jac = [&](const double*, double* J) {
+    std::fill(J, J + p.ng * p.nz, 0.0);
+    for (int k = 0; k < 6; ++k)
+      for (int i = 0; i < n; ++i) J[k * p.nz + i] = W(k, i);
+    for (int i = 0; i < n; ++i) {
+      J[(6 + i) * p.nz + i] = 1.0;
+      J[(6 + i) * p.nz + n] = -1.0;
+    }
+  };
+  // Start from the least-norm tensions, made positive.
+  const Eigen::VectorXd t0 = W.completeOrthogonalDecomposition().solve(rhs / scale);
+  std::vector<double> z0(n + 1);
+  for (int i = 0; i < n; ++i) z0[i] = std::max(std::fabs(t0(i)), 1e-3);
+  z0[n] = *std::max_element(z0.begin(), z0.begin() + n);
+  const detail::MinMaxResult r = detail::solve_minmax(p, z0);
+  if (!r.ok) outside(C, "no ideal-cable tensions balance the platform (" + r.status + ")");
+  return Eigen::Map<const Eigen::VectorXd>(r.z.data(), n) * scale;
+}
+
+template <int n>
+double residual_inf(const IkSystem<n>& s, const std::vector<double>& q) {
+  std::array<double, 3 * n> x;
+  std::copy(q.begin(), q.end(), x.begin());
+  double r = 0.0;
+  for (double v : evaluate(s, x)) r = std::max(r, std::fabs(v));
+  return std::isfinite(r) ? r : INFINITY;
+}
+
+// Square case (n = 6): Newton, damped Newton, then KINSOL with a line search.
+template <int n>
+bool solve_square(const IkSystem<n>& s, std::vector<double>& q, const IkOptions& opt,
+                  std::string& method) {
+  using X = std::array<double, 3 * n>;
+  X x0;
+  std::copy(q.begin(), q.end(), x0.begin());
+  auto accept = [&](const X& x, const char* name) {
+    std::vector<double> qq(x.begin(), x.end());
+    if (!(residual_inf(s, qq) <= opt.residual_goal)) return false;
+    q = qq;
+    method = name;
+    return true;
+  };
+  NewtonOptions no;
+  no.max_iterations = opt.newton_iterations;
+  X x = x0;
+  if (newton(s, x, no).converged && accept(x, "newton")) return true;
+  no.damped = true;
+  x = x0;
+  if (newton(s, x, no).converged && accept(x, "damped newton")) return true;
+  if (!opt.use_kinsol) return false;
+  KinsolOptions ko;
+  ko.residual_tolerance = 1e-13;
+  x = x0;
+  kinsol_solve(s, x, ko);
+  // KINSOL's stopping test is scaled; finish with plain Newton from its result.
+  no.damped = false;
+  if (newton(s, x, no).converged && accept(x, "kinsol")) return true;
+  return false;
+}
+
+// Underdetermined case (n > 6): Gauss-Newton with minimum-norm steps, halved while |f| grows.
+template <int n>
+bool solve_min_norm(const IkSystem<n>& s, std::vector<double>& q, const IkOptions& opt) {
+  constexpr int N = 3 * n, M = 2 * n + 6;
+  std::array<double, N> x;
+  std::copy(q.begin(), q.end(), x.begin());
+  Eigen::Matrix<double, M, 1> f;
+  Eigen::Matrix<double, M, N> J;
+  for (int it = 0; it < 4 * opt.newton_iterations; ++it) {
+    evaluate_with_jacobian(s, x, f, J);
+    const double r0 = f.template lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(r0)) return false;
+    if (r0 <= 0.1 * opt.residual_goal) break;
+    const Eigen::Matrix<double, N, 1> dx = J.completeOrthogonalDecomposition().solve(f);
+    if (!dx.allFinite()) return false;
+    double t = 1.0;
+    std::array<double, N> xn;
+    bool improved = false;
+    for (int half = 0; half < 40; ++half, t *= 0.5) {
+      for (int k = 0; k < N; ++k) xn[k] = x[k] - t * dx(k);
+      double r = 0.0;
+      for (double v : evaluate(s, xn)) r = std::max(r, std::fabs(v));
+      if (std::isfinite(r) && r < r0) {
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
+    x = xn;
+  }
+  std::vector<double> qq(x.begin(), x.end());
+  if (!(residual_inf(s, qq) <= opt.residual_goal)) return false;
+  q = qq;
+  return true;
+}
+
+// min s subject to IK(q) = 0 and H_i / (m g)^2 <= s: the sagging solution with the smallest
+// largest tension at B.
+template <int n>
+bool sagging_minmax(const IkSystem<n>& s, std::vector<double>& q) {
+  constexpr int N = 3 * n, M = 2 * n + 6;
+  const double W2 = sqr(s.model->weight());
+  detail::MinMaxProblem p;
+  p.nz = N + 1;
+  p.ng = M + n;
+  p.z_lo.assign(p.nz, -1e19);
+  p.z_hi.assign(p.nz, 1e19);
+  for (int i = 0; i < n; ++i) {
+    p.z_lo[3 * i] = 1e-6;      // Fx > 0: a cable cannot push
+    p.z_lo[3 * i + 2] = 1e-6;  // L0 > 0
+  }
+  p.g_lo.assign(p.ng, 0.0);
+  p.g_hi.assign(p.ng, 0.0);
+  for (int i = 0; i < n; ++i) p.g_lo[M + i] = -1e19;
+  p.g = [&](const double* z, double* g) {
+    std::array<double, N> x;
+    std::copy(z, z + N, x.begin());
+    const auto f = evaluate(s, x);
+    for (int k = 0; k < M; ++k) g[k] = f[k];
+    for (int i = 0; i < n; ++i) g[M + i] = tension_b_sq(z[3 * i], z[3 * i + 1]) / W2 - z[N];
+  };
+  p.jac = [&](const double* z, double* J) {
+    std::array<double, N> x;
+    std::copy(z, z + N, x.begin());
+    Eigen::Matrix<double, M, 1> f;
+    Eigen::Matrix<double, M, N> Jq;
+    evaluate_with_jacobian(s, x, f, Jq);
+    std::fill(J, J + p.ng * p.nz, 0.0);
+    for (int k = 0; k < M; ++k)
+      for (int j = 0; j < N; ++j) J[k * p.nz + j] = Jq(k, j);
+    for (int i = 0; i < n; ++i) {
+      double* row = J + (M + i) * p.nz;
+      row[3 * i] = 2.0 * z[3 * i] / W2;
+      row[3 * i + 1] = 2.0 * z[3 * i + 1] / W2;
+      row[N] = -1.0;
+    }
+  };
+  std::vector<double> z0(q);
+  double s0 = 0.0;
+  for (int i = 0; i < n; ++i) s0 = std::max(s0, tension_b_sq(q[3 * i], q[3 * i + 1]) / W2);
+  z0.push_back(s0);
+  const detail::MinMaxResult r = detail::solve_minmax(p, z0);
+  if (!r.ok) return false;
+  q.assign(r.z.begin(), r.z.begin() + N);
+  return true;
+}
+
+void check_physical(const CdprModel& m, const Eigen::Vector3d& C, const std::vector<double>& q) {
+  for (int i = 0; i < m.n(); ++i) {
+    std::ostringstream os;
+    os.precision(6);
+    if (!(q[3 * i] > 0.0)) {
+      os << "cable " << i + 1 << " would have to push (Fx = " << q[3 * i] << " N)";
+      outside(C, os.str());
+    }
+    if (!(q[3 * i + 2] > 0.0)) {
+      os << "cable " << i + 1 << " would need a negative length (L0 = " << q[3 * i + 2] << " m)";
+      outside(C, os.str());
+    }
+  }
+}
+
+template <int n>
+IkSolution solve_n(const CdprModel& m, const Eigen::Vector3d& C, const std::vector<double>* q0,
+                   const IkOptions& opt) {
+  const IkSystem<n> s(m, C);
+  std::vector<double> q = q0 ? *q0 : ideal_ik(m, C);
+  if (int(q.size()) != 3 * n) throw std::invalid_argument("IK initial guess of the wrong size");
+  std::string method;
+  if constexpr (n == 6) {
+    if (!solve_square(s, q, opt, method))
+      outside(C, q0 ? "the IK does not converge from the given solution"
+                    : "the IK does not converge from the ideal-cable solution");
+  } else {
+    if (!solve_min_norm(s, q, opt)) outside(C, "the IK does not converge");
+    method = "gauss-newton";
+    if (!q0) {
+      std::vector<double> qm = q;
+      if (sagging_minmax(s, qm) && solve_min_norm(s, qm, opt)) {
+        q = qm;
+        method = "ipopt min-max + gauss-newton";
+      }
+    }
+  }
+  check_physical(m, C, q);
+  return describe_ik(m, C, q, method);
+}
+
+IkSolution dispatch(const CdprModel& m, const Eigen::Vector3d& C, const std::vector<double>* q0,
+                    const IkOptions& opt) {
+  if (!C.allFinite()) outside(C, "not a finite position");
+  switch (m.n()) {
+    case 6: return solve_n<6>(m, C, q0, opt);
+    case 7: return solve_n<7>(m, C, q0, opt);
+    case 8: return solve_n<8>(m, C, q0, opt);
+    default:
+      throw std::invalid_argument("the floating-point IK supports 6 to 8 cables, not " +
+                                  std::to_string(m.n()));
+  }
+}
+
+}  // namespace
+
+std::vector<double> ideal_ik(const CdprModel& m, const Eigen::Vector3d& C) {
+  Eigen::VectorXd t;
+  if (m.n() == 6) {
+    Eigen::Matrix<double, 6, 1> rhs;
+    rhs << -m.f_ext, -m.m_ext;
+    const Eigen::MatrixXd W = ideal_wrench_matrix(m, C);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(W);
+    if (!lu.isInvertible()) outside(C, "the ideal-cable wrench matrix is singular");
+    t = lu.solve(rhs);
+  } else {
+    t = ideal_minmax_tensions(m, C);
+  }
+  return q_from_tensions(m, C, t);
+}
+
+IkSolution solve_ik(const CdprModel& model, const Eigen::Vector3d& C, const IkOptions& opt) {
+  return dispatch(model, C, nullptr, opt);
+}
+
+IkSolution solve_ik_from(const CdprModel& model, const Eigen::Vector3d& C,
+                         const std::vector<double>& q0, const IkOptions& opt) {
+  return dispatch(model, C, &q0, opt);
+}
+
+IkSolution describe_ik(const CdprModel& m, const Eigen::Vector3d& C, const std::vector<double>& q,
+                       const std::string& method) {
+  const int n = m.n();
+  IkSolution s;
+  s.position = C;
+  s.q = q;
+  s.method = method;
+  for (int i = 0; i < n; ++i) {
+    const double Fx = q[3 * i], Fz = q[3 * i + 1], L0 = q[3 * i + 2];
+    CableReport c;
+    c.Fx = Fx;
+    c.Fz = Fz;
+    c.L0 = L0;
+    c.tension_B = std::sqrt(tension_b_sq(Fx, Fz));
+    c.tension_A = std::sqrt(tension_a_sq(Fx, Fz, L0, m.cable[i].w));
+    c.lowest_z = m.A[i].z() + m.lowest_altitude(i, Fx, Fz, L0);
+    s.max_tension = std::max(s.max_tension, c.tension_B);
+    s.cables.push_back(c);
+  }
+  std::vector<double> f(2 * n + 6);
+  m.ik_residuals(q.data(), C.x(), C.y(), C.z(), f.data());
+  for (int k = 0; k < 2 * n + 6; ++k) {
+    const double a = std::isfinite(f[k]) ? std::fabs(f[k]) : INFINITY;
+    s.residual = std::max(s.residual, a);
+    (k < 2 * n ? s.residual_cables : s.residual_equilibrium) =
+        std::max(k < 2 * n ? s.residual_cables : s.residual_equilibrium, a);
+  }
+  return s;
+}
+
+}  // namespace catena

@@ -1,0 +1,1 @@
+catena_test(test_cable SOURCES test_cable.cpp LIBS catena::robots)
