@@ -125,15 +125,37 @@ bool solve_square(const IkSystem<n>& s, std::vector<double>& q, const IkOptions&
   no.damped = true;
   x = x0;
   if (newton(s, x, no).converged && accept(x, "damped newton")) return true;
-  if (!opt.use_kinsol) return false;
-  KinsolOptions ko;
-  ko.residual_tolerance = 1e-13;
-  x = x0;
-  kinsol_solve(s, x, ko);
-  // KINSOL's stopping test is scaled; finish with plain Newton from its result.
   no.damped = false;
-  if (newton(s, x, no).converged && accept(x, "kinsol")) return true;
-  return false;
+  if (opt.use_kinsol) {
+    KinsolOptions ko;
+    ko.residual_tolerance = 1e-13;
+    x = x0;
+    kinsol_solve(s, x, ko);
+    // KINSOL's stopping test is scaled; finish with plain Newton from its result.
+    if (newton(s, x, no).converged && accept(x, "kinsol")) return true;
+  }
+  // Continuation in the cable weight: w -> lambda w from the weightless elastic cable
+  // (lambda = 0, close to the ideal start) to the real one, with adaptive steps.
+  CdprModel scaled = *s.model;
+  auto at = [&](double lambda) {
+    for (int i = 0; i < n; ++i) scaled.cable[i].w = lambda * s.model->cable[i].w;
+    return IkSystem<n>(scaled, s.C);
+  };
+  x = x0;
+  if (!newton(at(0.0), x, no).converged) return false;
+  double lambda = 0.0, step = 0.05;
+  while (lambda < 1.0) {
+    const double next = std::min(1.0, lambda + step);
+    X y = x;
+    if (newton(at(next), y, no).converged) {
+      x = y;
+      lambda = next;
+      step *= 2.0;
+    } else if ((step *= 0.25) < 1e-6) {
+      return false;
+    }
+  }
+  return accept(x, "weight continuation");
 }
 
 // Underdetermined case (n > 6): Gauss-Newton with minimum-norm steps, halved while |f| grows.

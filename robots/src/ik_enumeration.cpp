@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <atomic>
 #include <mutex>
@@ -191,6 +193,8 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
         done = true;
       }
     }
+    static const bool dbg = std::getenv("CATENA_ENUM_DEBUG") != nullptr;
+    if (dbg) std::fprintf(stderr, "trace L %.6f step %.3g F %.4f %.4f done %d\n", La, step, Fa[0], Fa[1], int(done));
     if (!done) {
       step *= 0.5;
       if (step < 1e-10 * La) throw std::runtime_error("IK enumeration: cable curve tracing stalled");
@@ -520,6 +524,15 @@ IkEnumeration enumerate_ik(const CdprModel& model, const Eigen::Vector3d& C, dou
     if (L_lo >= opt.L_max) return out;  // cable i cannot reach B_i within the limits
     en.pieces[i] = trace_curve(en.cable[i], L_lo, opt.L_max);
     out.stats.pieces += long(en.pieces[i].size());
+    if (std::getenv("CATENA_ENUM_DEBUG")) {
+      int adm = 0;
+      for (const Piece& p : en.pieces[i]) adm += may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
+      std::fprintf(stderr, "cable %d: L_lo %.4f, %zu pieces, %d admissible\n", i, L_lo, en.pieces[i].size(), adm);
+      for (const Piece& p : en.pieces[i])
+        if (may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max))
+          std::fprintf(stderr, "   [%.4f %.4f] Fx [%.2f %.2f] Fz [%.2f %.2f]\n", p.L.lo(), p.L.hi(),
+                       p.F[0].lo(), p.F[0].hi(), p.F[1].lo(), p.F[1].hi());
+    }
     L0[i] = I::empty();
     for (Piece& p : en.pieces[i]) {
       p.admissible = may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
