@@ -50,15 +50,32 @@ inline double next_up(double x) {
 }
 inline double next_down(double x) { return -next_up(-x); }
 
-// Steps k ulps outward (used to widen libm results by their documented error).
+// The same for finite x, without branches (the hot paths select with these: the side of the
+// rounding error is data-dependent, and a mispredicted branch costs more than the whole operation).
+inline double next_up_finite(double x) {
+  const auto i = std::bit_cast<std::int64_t>(x + 0.0);  // + 0.0: -0 becomes +0
+  return std::bit_cast<double>(i + (i >= 0 ? 1 : -1));
+}
+inline double next_down_finite(double x) { return -next_up_finite(-x); }
+// c ? a : b, as a bit blend (no branch).
+inline double select(bool c, double a, double b) {
+  const std::uint64_t m = -std::uint64_t(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
+}
+
+// Steps k ulps outward (used to widen libm results by their documented error). Away from 0,
+// subnormals and overflow, k steps are one integer add on the bits; elsewhere, one at a time.
 inline double up_ulps(double x, int k) {
+  const double ax = std::fabs(x);
+  if (ax >= 0x1p-1000 && ax <= 0x1p1000) {
+    const auto bits = std::bit_cast<std::int64_t>(x);
+    return std::bit_cast<double>(x > 0.0 ? bits + k : bits - k);
+  }
   for (int i = 0; i < k; ++i) x = next_up(x);
   return x;
 }
-inline double down_ulps(double x, int k) {
-  for (int i = 0; i < k; ++i) x = next_down(x);
-  return x;
-}
+inline double down_ulps(double x, int k) { return -up_ulps(-x, k); }
 
 // Exact error of s = fl(a + b): a + b = s + e (Knuth's TwoSum, valid without overflow).
 inline double two_sum_err(double a, double b, double s) {
@@ -76,13 +93,13 @@ inline double add_down(double a, double b) {
   const double s = a + b;
   if (!std::isfinite(s)) return std::isfinite(a) && std::isfinite(b) ? clamp_down(s) : s;
   const double e = two_sum_err(a, b, s);
-  return (e >= 0.0 && e < kInf) ? s : next_down(s);
+  return select((e >= 0.0) & (e < kInf), s, next_down_finite(s));
 }
 inline double add_up(double a, double b) {
   const double s = a + b;
   if (!std::isfinite(s)) return std::isfinite(a) && std::isfinite(b) ? clamp_up(s) : s;
   const double e = two_sum_err(a, b, s);
-  return (e <= 0.0 && e > -kInf) ? s : next_up(s);
+  return select((e <= 0.0) & (e > -kInf), s, next_up_finite(s));
 }
 inline double sub_down(double a, double b) { return add_down(a, -b); }
 inline double sub_up(double a, double b) { return add_up(a, -b); }
@@ -100,7 +117,7 @@ inline double mul_down(double a, double b) {
   if (!std::isfinite(p)) return std::isfinite(a) && std::isfinite(b) ? clamp_down(p) : p;
   const double e = std::fma(a, b, -p);
   if (std::fabs(p) < kTiny) return tiny_product_down(a, b, p, e);
-  return e < 0.0 ? next_down(p) : p;
+  return select(e < 0.0, next_down_finite(p), p);
 }
 inline double mul_up(double a, double b) { return -mul_down(-a, b); }
 
@@ -111,8 +128,9 @@ inline double div_down(double a, double b) {
   if (!std::isfinite(q)) return std::isfinite(a) ? clamp_down(q) : q;
   if (std::isinf(b)) return q == 0.0 ? ((a > 0) == (b > 0) ? 0.0 : next_down(0.0)) : q;
   const double r = std::fma(-q, b, a);
-  if (r != 0.0) return (r < 0.0) != (b < 0.0) ? next_down(q) : q;  // sign of RN(r) is exact
-  if (std::fabs(q) >= kTiny && std::fabs(a) >= kTiny) return q;      // r == 0 is exact
+  if (std::fabs(q) >= kTiny && std::fabs(a) >= kTiny)  // r is exact; the sign of RN(r) always is
+    return select((r != 0.0) & ((r < 0.0) != (b < 0.0)), next_down_finite(q), q);
+  if (r != 0.0) return (r < 0.0) != (b < 0.0) ? next_down(q) : q;
   if (q == 0.0) return (a > 0.0) == (b > 0.0) ? 0.0 : -std::numeric_limits<double>::denorm_min();
   return next_down(q);
 }
@@ -124,7 +142,7 @@ inline double sqrt_down(double x) {
   if (x == kInf) return kMax;
   const double r = std::fma(-s, s, x);
   if (x < kTiny && r == 0.0) return next_down(s);
-  return r < 0.0 ? next_down(s) : s;
+  return select(r < 0.0, next_down_finite(s), s);
 }
 inline double sqrt_up(double x) {
   if (x <= 0.0) return 0.0;
@@ -132,7 +150,61 @@ inline double sqrt_up(double x) {
   if (x == kInf) return kInf;
   const double r = std::fma(-s, s, x);
   if (x < kTiny && r == 0.0) return next_up(s);
-  return r > 0.0 ? next_up(s) : s;
+  return select(r > 0.0, next_up_finite(s), s);
 }
+
+// ---- two lanes at once --------------------------------------------------------------------
+// The hot paths of Interval round both bounds upward at once on (-lo, hi) pairs (rounding -x up
+// is rounding x down), with GCC vector extensions: SSE2 at least, AVX with -mfma. The same
+// error-free arguments as above, lane by lane; lanes whose operands or results leave the range
+// where they apply (overflow, results below kTiny) report it and the caller takes the scalar path.
+namespace lanes {
+using v2d = double __attribute__((vector_size(16)));
+using v2i = std::int64_t __attribute__((vector_size(16)));
+
+inline v2d next_up_finite(v2d x) {
+  const v2d zero = {0.0, 0.0};
+  const v2i i = (v2i)(x + zero);  // -0 becomes +0
+  const v2i neg = i < v2i{0, 0};   // -1 where negative
+  return (v2d)(i + 1 + neg + neg);
+}
+inline v2d select(v2i m, v2d a, v2d b) { return (v2d)(((v2i)a & m) | ((v2i)b & ~m)); }
+inline v2i finite(v2d x) {
+  const v2i abs = (v2i)x & v2i{0x7fffffffffffffff, 0x7fffffffffffffff};
+  return abs < v2i{0x7ff0000000000000, 0x7ff0000000000000};
+}
+inline bool all(v2i m) {
+#ifdef __SSE2__
+  return __builtin_ia32_movmskpd((v2d)m) == 3;
+#else
+  return (m[0] & m[1]) != 0;
+#endif
+}
+
+// Upward a + b in both lanes; false if a sum is not finite (overflow, or an infinite operand:
+// a finite sum has finite operands).
+inline bool add_up(v2d a, v2d b, v2d& r) {
+  const v2d s = a + b;
+  const v2d bb = s - a;
+  const v2d e = (a - (s - bb)) + (b - bb);
+  const v2d zero = {0.0, 0.0}, minf = {-kInf, -kInf};
+  const v2i keep = (e <= zero) & (e > minf);  // false for NaN: then step
+  r = select(keep, s, next_up_finite(s));
+  return all(finite(s));
+}
+
+// Upward a * b in both lanes; false unless kTiny <= |a b| <= max in both (the scalar path then
+// handles zeros, infinities, overflow and underflow).
+inline bool mul_up(v2d a, v2d b, v2d& r) {
+  const v2d p = a * b;
+  const v2d e = {std::fma(a[0], b[0], -p[0]), std::fma(a[1], b[1], -p[1])};
+  const v2d zero = {0.0, 0.0};
+  r = select(e > zero, next_up_finite(p), p);
+  const v2i abs = (v2i)p & v2i{0x7fffffffffffffff, 0x7fffffffffffffff};
+  const v2i ok = (abs < v2i{0x7ff0000000000000, 0x7ff0000000000000}) &
+                 (abs >= v2i{0x0370000000000000, 0x0370000000000000});  // kTiny = 2^-968
+  return all(ok);
+}
+}  // namespace lanes
 
 }  // namespace catena::rounding

@@ -1,0 +1,6 @@
+add_executable(bench_interval_ops bench_interval_ops.cpp)
+target_link_libraries(bench_interval_ops PRIVATE catena::interval)
+if(Boost_FOUND)
+  target_link_libraries(bench_interval_ops PRIVATE Boost::headers)
+  target_compile_definitions(bench_interval_ops PRIVATE CATENA_HAVE_BOOST_INTERVAL=1)
+endif()
