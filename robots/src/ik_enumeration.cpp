@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "catena/robots/ik.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/branch_and_prune.hpp"
 #include "catena/solvers/krawczyk.hpp"
@@ -84,27 +85,63 @@ bool solve_cable(const CableEquations& c, double L0, std::array<double, 2>& F) {
   return r < 1e-9;
 }
 
-// The parametric Krawczyk image of the force box X for L0 in the interval L.
+// An enclosure of J_F = dg/d(Fx, Fz) over (X, L): the natural one (duals over the box) met with
+// the centred form J(x~, L~) + sum_k (dJ/dz_k)(X, L) (z_k - z~_k), z = (Fx, Fz, L0), whose width
+// is the true variation of J rather than the dependency overestimate of the catenary formulas.
+IMat<I, 2, 3> cable_derivatives(const CableEquations& c, const F2& X, const I& L) {
+  using D1 = Dual<I, 3>;
+  using D2 = Dual<D1, 3>;
+  const I Z[3] = {X[0], X[1], L};
+  const double zm[3] = {mid(X[0]), mid(X[1]), mid(L)};
+  D2 z[3];
+  for (int k = 0; k < 3; ++k) z[k] = D2::variable(D1::variable(Z[k], k), k);
+  const auto g2 = c(z[0], z[1], z[2]);
+  const auto gm = c(D1::variable(I(zm[0]), 0), D1::variable(I(zm[1]), 1), D1::variable(I(zm[2]), 2));
+  IMat<I, 2, 3> J;
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 3; ++j) {
+      I cen = gm[r].v[j];
+      for (int k = 0; k < 3; ++k) cen += g2[r].v[j].v[k] * (Z[k] - zm[k]);
+      J[r][j] = intersect(g2[r].v[j].a, cen);
+      if (J[r][j].is_empty()) J[r][j] = g2[r].v[j].a;  // cannot happen: both enclose J
+    }
+  return J;
+}
+IMat<I, 2, 2> cable_jacobian(const CableEquations& c, const F2& X, const I& L) {
+  const auto D = cable_derivatives(c, X, L);
+  return {{{D[0][0], D[0][1]}, {D[1][0], D[1][1]}}};
+}
+
+// The parametric Krawczyk image of the force box X for L0 in the interval L:
+//   K = F~ - Y g(F~, L~) - (Y dg/dL(F~, [L])) ([L] - L~) + (I - Y J_F(X, [L])) (X - F~).
+// The mean value form in L keeps the two components of g correlated (Y dg/dL is nearly -dF/dL);
+// evaluating g(F~, [L]) directly would wrap it into a box as wide as |Y| |dg/dL| w(L).
 F2 cable_krawczyk(const CableEquations& c, const F2& X, const I& L, bool& inside) {
   const std::array<double, 2> xm = midpoint(X);
+  const double Lm = mid(L);
   Eigen::Vector2d f0;
   Eigen::Matrix2d J0;
-  evaluate_with_jacobian(CableAtLength<double>{&c, mid(L)}, xm, f0, J0);
+  evaluate_with_jacobian(CableAtLength<double>{&c, Lm}, xm, f0, J0);
   inside = false;
   const double det = J0.determinant();
   if (!std::isfinite(det) || det == 0.0) return X;
   const Eigen::Matrix2d Y = J0.inverse();
-  const CableAtLength<I> sys{&c, L};
   const F2 xt{I(xm[0]), I(xm[1])};
-  const F2 ft = enclose(sys, xt);
-  F2 fX;
-  IMat<I, 2, 2> JX;
-  enclose_with_jacobian(sys, X, fX, JX);
-  bool ok = true;
-  double contraction = 0.0;
-  const F2 K = detail::root_operator<I, 2>(RootTestMethod::Krawczyk, Y, xt, ft, JX, X, false, ok,
-                                           contraction);
-  inside = ok && bounded(K) && interior(K[0], X[0]) && interior(K[1], X[1]);
+  // g(F~, L~) and dg/dL over (F~, [L]).
+  const auto g0 = c(xt[0], xt[1], I(Lm));
+  using D1 = Dual<I, 1>;
+  const auto gl = c(D1(xt[0]), D1(xt[1]), D1::variable(L, 0));
+  const I dL = L - Lm;
+  F2 ft;
+  for (int r = 0; r < 2; ++r)
+    ft[r] = I(Y(r, 0)) * g0[0] + I(Y(r, 1)) * g0[1] +
+            (I(Y(r, 0)) * gl[0].v[0] + I(Y(r, 1)) * gl[1].v[0]) * dL;
+  // ft is Y g(F~, L) already: apply the operator with the identity as preconditioner for it.
+  const IMat<I, 2, 2> JX = cable_jacobian(c, X, L);
+  const IMat<I, 2, 2> Cm = identity_minus(Y, JX);
+  const F2 CE = times(Cm, F2{X[0] - xt[0], X[1] - xt[1]});
+  const F2 K{xt[0] - ft[0] + CE[0], xt[1] - ft[1] + CE[1]};
+  inside = bounded(K) && interior(K[0], X[0]) && interior(K[1], X[1]);
   return K;
 }
 
@@ -131,16 +168,6 @@ F2 enclose_on(const CableEquations& c, const Piece& p, const I& l) {
     if (small) break;
   }
   return X;
-}
-
-// dF/dL0 = -J_F^-1 dg/dL0 over (X, L).
-F2 curve_slope(const CableEquations& c, const F2& X, const I& L) {
-  using D = Dual<I, 3>;
-  const auto g = c(D::variable(X[0], 0), D::variable(X[1], 1), D::variable(L, 2));
-  const I a = g[0].v[0], b = g[0].v[1], cc = g[1].v[0], dd = g[1].v[1];
-  const I gx = g[0].v[2], gz = g[1].v[2];
-  const I det = a * dd - b * cc;
-  return {-(dd * gx - b * gz) / det, -(a * gz - cc * gx) / det};
 }
 
 // Below this length no force with |Fx|, |Fz| <= T stretches the cable to the chord:
@@ -171,6 +198,7 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
   std::array<double, 2> Fa{tau * c.dd / chord, tau * c.hd / chord + 0.5 * w * La};
   if (!solve_cable(c, La, Fa)) throw std::runtime_error("IK enumeration: cable curve start failed");
   double step = 0.01 * La;
+  static const bool dbg = std::getenv("CATENA_ENUM_DEBUG") != nullptr;
   while (La < L_max) {
     const double Lb = std::min(L_max, La + step);
     std::array<double, 2> Fb = Fa;
@@ -184,7 +212,16 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
       }
       const I L(La, Lb);
       bool inside = false;
-      const F2 K = cable_krawczyk(c, X, L, inside);
+      F2 K = cable_krawczyk(c, X, L, inside);
+      // eps-inflation: the image is a little wider than the chord's box when J_F(X) is loose.
+      for (int it = 0; it < 6 && !inside && bounded(K); ++it) {
+        for (int k = 0; k < 2; ++k) {
+          const I h = hull(X[k], K[k]);
+          const double pad = 0.05 * width(h);
+          X[k] = I(h.lo() - pad, h.hi() + pad);
+        }
+        K = cable_krawczyk(c, X, L, inside);
+      }
       if (inside && K[0].lo() > 0.0) {
         pieces.push_back({L, K});
         La = Lb;
@@ -193,7 +230,6 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
         done = true;
       }
     }
-    static const bool dbg = std::getenv("CATENA_ENUM_DEBUG") != nullptr;
     if (dbg) std::fprintf(stderr, "trace L %.6f step %.3g F %.4f %.4f done %d\n", La, step, Fa[0], Fa[1], int(done));
     if (!done) {
       step *= 0.5;
@@ -212,8 +248,38 @@ bool may_be_admissible(const F2& F, const I& L, double T, double L_min, double L
   return !(L.hi() < L_min || L.lo() > L_max);
 }
 
-// ---- the search in the six lengths ------------------------------------------------------------
-using LBox = std::array<I, kCables>;
+// ---- the search in the horizontal forces -----------------------------------------------------
+// Along each cable's curve Fx decreases strictly as L0 grows (checked on every piece: dFx/dL0 < 0),
+// so the curve is a graph over Fx: Fz_i = psi_i(Fx_i), L0_i = lambda_i(Fx_i). Three equilibrium
+// equations involve only the Fx (rows with no Fz term): A Fx + c = 0 fixes three of the Fx as
+// affine functions of the other three, t. The search runs in t (3 unknowns, newtons), with the
+// three remaining equations G(t) = c + Wx Fx(t) + Wz psi(Fx(t)) = 0.
+
+// Per piece, for the graph over Fx (mean value forms from the piece's left end a):
+//   L0 in La + (dL/dFx)(piece) (Fx - Fx_a),  Fz in Fz_a + (dFz/dFx)(piece) (Fx - Fx_a).
+struct Graph {
+  F2 Fa;      // certified enclosure of the force at L.lo()
+  I dLdFx;    // over the piece
+  I dFzdFx;
+};
+
+// Slopes of the graph over the piece box: with J_F = [a b; c d] and g_L = (gx, gz),
+// dF/dL = -J_F^-1 g_L, so dFz/dFx = (a gz - c gx)/(d gx - b gz), dL/dFx = -det/(d gx - b gz).
+bool graph_slopes(const CableEquations& c, const F2& X, const I& L, I& dLdFx, I& dFzdFx) {
+  const auto D = cable_derivatives(c, X, L);
+  const I a = D[0][0], b = D[0][1], cc = D[1][0], dd = D[1][1];
+  const I gx = D[0][2], gz = D[1][2];
+  const I den = dd * gx - b * gz;         // = -det dFx/dL
+  const I det = a * dd - b * cc;
+  if (!certainly_positive(det) || !certainly_positive(den)) return false;  // dFx/dL < 0
+  dLdFx = -det / den;
+  dFzdFx = (a * gz - cc * gx) / den;
+  return true;
+}
+
+struct Part {
+  I Fx, Fz, L;
+};
 
 struct Enumerator {
   const CdprModel& model;
@@ -221,10 +287,16 @@ struct Enumerator {
   double T;
   IkEnumerationOptions opt;
   std::array<CableEquations, kCables> cable;
-  std::array<std::vector<Piece>, kCables> pieces;  // the whole curve [L_lo, L_max], by increasing L0
-  // Equilibrium G = c + sum_i (Wx_i Fx_i + Wz_i Fz_i) (the model's scaled rows 12..17).
+  std::array<std::vector<Piece>, kCables> pieces;  // the whole curve, by increasing L0
+  std::array<std::vector<Graph>, kCables> graph;
+  std::array<std::vector<double>, kCables> prefix_min_lo, suffix_max_hi;  // of the pieces' Fx
+  std::array<I, kCables> curve_fx;  // the Fx range of the whole traced curve
+  // Equilibrium rows, c0 + Wx Fx + Wz Fz (the model's scaled rows 12..17).
   std::array<I, 6> c0;
   std::array<std::array<I, kCables>, 6> Wx, Wz;
+  std::array<int, 3> free_{}, dep_{}, rows_fz_{};  // free / dependent cables, rows with Fz
+  std::array<I, 3> m0;                              // Fx_dep = m0 + M t
+  std::array<std::array<I, 3>, 3> M;
   IkSystem<6> ik;
 
   mutable std::mutex out_mutex;
@@ -239,8 +311,8 @@ struct Enumerator {
       const auto gd = m.geometry(i, C.x(), C.y(), C.z());
       cable[i] = {&m, i, gi.d, gi.h, gd.d, gd.h};
     }
-    // The equilibrium rows are linear in the forces: their Jacobian is W, their value at zero
-    // forces is c0 (the L0 entries are irrelevant to them).
+    // The equilibrium rows are linear in the forces: their Jacobian is (Wx, Wz), their value at
+    // zero forces c0 (the L0 entries do not enter them).
     using D = Dual<I, 18>;
     std::array<D, 18> q;
     for (int k = 0; k < 18; ++k) q[k] = D::variable(I(k % 3 == 2 ? 1.0 : 0.0), k);
@@ -253,56 +325,168 @@ struct Enumerator {
         Wz[e][i] = f[12 + e].v[3 * i + 1];
       }
     }
+    std::vector<int> fx_rows, fz_rows;
+    for (int e = 0; e < 6; ++e) {
+      bool none = true;
+      for (int i = 0; i < kCables; ++i) none = none && Wz[e][i] == I(0.0);
+      (none ? fx_rows : fz_rows).push_back(e);
+    }
+    if (fx_rows.size() != 3) throw std::runtime_error("IK enumeration: expected three Fx-only rows");
+    for (int k = 0; k < 3; ++k) rows_fz_[k] = fz_rows[k];
+    // The dependent triple with the best conditioned block.
+    double best = -1.0;
+    for (int a = 0; a < 6; ++a)
+      for (int b = a + 1; b < 6; ++b)
+        for (int cc = b + 1; cc < 6; ++cc) {
+          Eigen::Matrix3d A;
+          const int dep[3] = {a, b, cc};
+          for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) A(r, k) = mid(Wx[fx_rows[r]][dep[k]]);
+          const double sv = A.jacobiSvd().singularValues()(2);
+          if (sv > best) {
+            best = sv;
+            dep_ = {a, b, cc};
+          }
+        }
+    int nf = 0;
+    for (int i = 0; i < kCables; ++i)
+      if (i != dep_[0] && i != dep_[1] && i != dep_[2]) free_[nf++] = i;
+    // Fx_dep = A_dep^-1 (-c - A_free t), A_dep^-1 by Cramer's rule in intervals.
+    std::array<std::array<I, 3>, 3> A, Af;
+    std::array<I, 3> cr;
+    for (int r = 0; r < 3; ++r) {
+      cr[r] = c0[fx_rows[r]];
+      for (int k = 0; k < 3; ++k) {
+        A[r][k] = Wx[fx_rows[r]][dep_[k]];
+        Af[r][k] = Wx[fx_rows[r]][free_[k]];
+      }
+    }
+    auto cof = [&](int r, int k) {
+      const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      return A[r1][k1] * A[r2][k2] - A[r1][k2] * A[r2][k1];
+    };
+    const I det = A[0][0] * cof(0, 0) + A[0][1] * cof(0, 1) + A[0][2] * cof(0, 2);
+    if (contains(det, 0.0)) throw std::runtime_error("IK enumeration: singular Fx equations");
+    std::array<std::array<I, 3>, 3> inv;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) inv[k][r] = cof(r, k) / det;
+    for (int k = 0; k < 3; ++k) {
+      I s(0.0);
+      for (int r = 0; r < 3; ++r) s -= inv[k][r] * cr[r];
+      m0[k] = s;
+      for (int j = 0; j < 3; ++j) {
+        I mj(0.0);
+        for (int r = 0; r < 3; ++r) mj -= inv[k][r] * Af[r][j];
+        M[k][j] = mj;
+      }
+    }
   }
 
-  // Force enclosures of every cable over the lengths L; contracts L to the pieces met.
-  // Per cable, `parts` receives the (clipped length, force) of each piece met.
-  struct Part {
-    I L;
-    F2 F;
-  };
-  bool enclose_forces(LBox& L, std::array<F2, kCables>& F,
-                      std::array<std::vector<Part>, kCables>& parts, bool refine) const {
-    for (int i = 0; i < kCables; ++i) {
-      parts[i].clear();
-      const auto& ps = pieces[i];
-      auto it = std::lower_bound(ps.begin(), ps.end(), L[i].lo(),
-                                 [](const Piece& p, double v) { return p.L.hi() < v; });
-      int met = 0;
-      for (auto jt = it; jt != ps.end() && jt->L.lo() <= L[i].hi(); ++jt) ++met;
-      for (; it != ps.end() && it->L.lo() <= L[i].hi(); ++it) {
-        const I l = intersect(it->L, L[i]);
-        if (l.is_empty() || !it->admissible) continue;
-        F2 Fp = (refine && met <= 3) ? enclose_on(cable[i], *it, l) : it->F;
-        Fp[0] = intersect(Fp[0], I(0.0, T));
-        Fp[1] = intersect(Fp[1], I(-T, T));
-        if (!may_be_admissible(Fp, l, T, opt.L_min, opt.L_max)) continue;
-        parts[i].push_back({l, Fp});
+  void set_pieces(int i, std::vector<Piece> raw) {
+    graph[i].clear();
+    std::vector<Piece> ps;
+    // A piece whose slopes are not certain is split in halves (tighter enclosures, tighter slopes).
+    auto add = [&](auto&& self, const Piece& p, int depth) -> void {
+      Graph g;
+      if (graph_slopes(cable[i], p.F, p.L, g.dLdFx, g.dFzdFx)) {
+        g.Fa = enclose_on(cable[i], p, I(p.L.lo()));
+        ps.push_back(p);
+        graph[i].push_back(g);
+        return;
       }
-      if (parts[i].empty()) return false;
-      I Lh = parts[i].front().L;
-      F2 Fh = parts[i].front().F;
-      for (const Part& p : parts[i]) {
-        Lh = hull(Lh, p.L);
-        Fh = {hull(Fh[0], p.F[0]), hull(Fh[1], p.F[1])};
+      if (depth > 12) throw std::runtime_error("IK enumeration: Fx not certainly monotone along a cable curve");
+      const double m = mid(p.L);
+      for (const I l : {I(p.L.lo(), m), I(m, p.L.hi())}) {
+        Piece h{l, enclose_on(cable[i], p, l), p.admissible};
+        self(self, h, depth + 1);
       }
-      L[i] = Lh;
-      F[i] = Fh;
+    };
+    for (const Piece& p : raw) add(add, p, 0);
+    const std::size_t n = ps.size();
+    prefix_min_lo[i].assign(n, 0.0);
+    suffix_max_hi[i].assign(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k)
+      prefix_min_lo[i][k] = std::min(k ? prefix_min_lo[i][k - 1] : rounding::kInf, ps[k].F[0].lo());
+    for (std::size_t k = n; k-- > 0;)
+      suffix_max_hi[i][k] = std::max(k + 1 < n ? suffix_max_hi[i][k + 1] : -rounding::kInf, ps[k].F[0].hi());
+    curve_fx[i] = n ? I(prefix_min_lo[i][n - 1], suffix_max_hi[i][0]) : I::empty();
+    pieces[i] = std::move(ps);
+  }
+
+  // The parts of cable i's curve with Fx in X (admissible pieces only, unless `all`).
+  void parts_over(int i, const I& X, bool all, std::vector<Part>& out) const {
+    out.clear();
+    const auto& ps = pieces[i];
+    const auto& pm = prefix_min_lo[i];
+    // First piece that can reach down to X.hi(): prefix minima are non-increasing.
+    std::size_t k = std::partition_point(pm.begin(), pm.end(), [&](double v) { return v > X.hi(); }) - pm.begin();
+    for (; k < ps.size() && suffix_max_hi[i][k] >= X.lo(); ++k) {
+      const Piece& p = ps[k];
+      if (!all && !p.admissible) continue;
+      const I Fx = intersect(X, p.F[0]);
+      if (Fx.is_empty()) continue;
+      const Graph& g = graph[i][k];
+      const I dx = Fx - g.Fa[0];
+      const I L = intersect(p.L, p.L.lo() + g.dLdFx * dx);
+      const I Fz = intersect(p.F[1], g.Fa[1] + g.dFzdFx * dx);
+      if (L.is_empty() || Fz.is_empty()) continue;
+      if (!all && !may_be_admissible({Fx, Fz}, L, T, opt.L_min, opt.L_max)) continue;
+      out.push_back({Fx, Fz, L});
     }
+  }
+
+  static Part hull_of(const std::vector<Part>& ps) {
+    Part h = ps.front();
+    for (const Part& p : ps) h = {hull(h.Fx, p.Fx), hull(h.Fz, p.Fz), hull(h.L, p.L)};
+    return h;
+  }
+
+  // Fx of every cable from t (free: t itself; dependent: m0 + M t).
+  void horizontal_forces(const std::array<I, 3>& t, std::array<I, kCables>& Fx) const {
+    for (int j = 0; j < 3; ++j) Fx[free_[j]] = t[j];
+    for (int k = 0; k < 3; ++k) {
+      I s = m0[k];
+      for (int j = 0; j < 3; ++j) s += M[k][j] * t[j];
+      Fx[dep_[k]] = s;
+    }
+  }
+
+  // Contracts t by the linear relations Fx_dep = m0 + M t, given enclosures of the Fx_dep.
+  bool back_propagate(std::array<I, 3>& t, const std::array<I, kCables>& Fx) const {
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) {
+        if (contains(M[k][j], 0.0)) continue;
+        I rest = Fx[dep_[k]] - m0[k];
+        for (int l = 0; l < 3; ++l)
+          if (l != j) rest -= M[k][l] * t[l];
+        t[j] = intersect(t[j], rest / M[k][j]);
+        if (t[j].is_empty()) return false;
+      }
     return true;
   }
 
-  // Linear forward-backward on c0 + W F = 0; then drop the pieces whose forces left F.
-  bool contract_equilibrium(LBox& L, std::array<F2, kCables>& F,
-                            std::array<std::vector<Part>, kCables>& parts) const {
-    for (int e = 0; e < 6; ++e) {
+  // One round of pruning: domain, curves, equilibrium. Fills the parts of every cable.
+  bool contract(std::array<I, 3>& t, std::array<Part, kCables>& H) const {
+    std::array<I, kCables> Fx;
+    horizontal_forces(t, Fx);
+    thread_local std::vector<Part> parts;
+    for (int i = 0; i < kCables; ++i) {
+      parts_over(i, intersect(Fx[i], I(0.0, T)), false, parts);
+      if (parts.empty()) return false;
+      H[i] = hull_of(parts);
+      Fx[i] = H[i].Fx;
+    }
+    for (int j = 0; j < 3; ++j) t[j] = intersect(t[j], Fx[free_[j]]);
+    if (!back_propagate(t, Fx)) return false;
+    // The three rows with Fz: forward check, backward on each force.
+    for (int e : rows_fz_) {
       std::array<I, 2 * kCables> term;
       for (int i = 0; i < kCables; ++i) {
-        term[2 * i] = Wx[e][i] * F[i][0];
-        term[2 * i + 1] = Wz[e][i] * F[i][1];
+        term[2 * i] = Wx[e][i] * H[i].Fx;
+        term[2 * i + 1] = Wz[e][i] * H[i].Fz;
       }
       I sum = c0[e];
-      for (const I& t : term) sum += t;
+      for (const I& x : term) sum += x;
       if (!contains(sum, 0.0)) return false;
       for (int v = 0; v < 2 * kCables; ++v) {
         const I& coef = (v % 2 == 0) ? Wx[e][v / 2] : Wz[e][v / 2];
@@ -310,136 +494,183 @@ struct Enumerator {
         I rest = c0[e];
         for (int u = 0; u < 2 * kCables; ++u)
           if (u != v) rest += term[u];
-        I& Fv = F[v / 2][v % 2];
+        I& Fv = (v % 2 == 0) ? H[v / 2].Fx : H[v / 2].Fz;
         Fv = intersect(Fv, -rest / coef);
         if (Fv.is_empty()) return false;
         term[v] = coef * Fv;
       }
     }
+    // Forces back to the curves: keep the parts that meet the contracted Fz.
     for (int i = 0; i < kCables; ++i) {
-      auto& ps = parts[i];
-      std::erase_if(ps, [&](const Part& p) {
-        return intersect(p.F[0], F[i][0]).is_empty() || intersect(p.F[1], F[i][1]).is_empty();
-      });
-      if (ps.empty()) return false;
-      I Lh = ps.front().L;
-      for (const Part& p : ps) Lh = hull(Lh, p.L);
-      L[i] = intersect(L[i], Lh);
+      parts_over(i, H[i].Fx, false, parts);
+      std::erase_if(parts, [&](const Part& p) { return intersect(p.Fz, H[i].Fz).is_empty(); });
+      if (parts.empty()) return false;
+      H[i] = hull_of(parts);
+      Fx[i] = H[i].Fx;
+    }
+    for (int j = 0; j < 3; ++j) t[j] = intersect(t[j], Fx[free_[j]]);
+    return back_propagate(t, Fx);
+  }
+
+  // The curve of cable i at the forces Fx (narrow): Fz and L0 enclosures over every piece,
+  // tightened by a Krawczyk test in (Fz, L0) with Fx as a parameter (eps-inflation around the
+  // floating-point point). On the traced curve the point with a given Fx is unique (Fx is
+  // monotone along it), so a certified zero with L0 inside the piece hull is that point.
+  bool curve_at(int i, const I& Fx, Part& out) const {
+    thread_local std::vector<Part> parts;
+    parts_over(i, Fx, true, parts);
+    if (parts.empty()) return false;
+    out = hull_of(parts);
+    const CableEquations& c = cable[i];
+    // Floating-point Newton in (Fz, L) at Fx = mid.
+    const double fx = mid(Fx);
+    double z[2] = {mid(out.Fz), mid(out.L)};
+    using D = Dual<double, 2>;
+    for (int it = 0; it < 20; ++it) {
+      const auto g = c(D(fx), D::variable(z[0], 0), D::variable(z[1], 1));
+      Eigen::Matrix2d J;
+      J << g[0].v[0], g[0].v[1], g[1].v[0], g[1].v[1];
+      const Eigen::Vector2d dz = J.inverse() * Eigen::Vector2d(g[0].a, g[1].a);
+      if (!dz.allFinite()) return true;
+      z[0] -= dz(0);
+      z[1] -= dz(1);
+      if (std::fabs(dz(0)) + std::fabs(dz(1)) < 1e-13 * (1.0 + std::fabs(z[0]) + std::fabs(z[1]))) break;
+    }
+    const auto g0 = c(D(fx), D::variable(z[0], 0), D::variable(z[1], 1));
+    Eigen::Matrix2d J0;
+    J0 << g0[0].v[0], g0[0].v[1], g0[1].v[0], g0[1].v[1];
+    const auto Y = approximate_inverse<2>(J0);
+    if (!Y) return true;
+    const F2 zt{I(z[0]), I(z[1])};
+    const auto gt = c(Fx, zt[0], zt[1]);
+    const F2 ft{gt[0], gt[1]};
+    F2 X = times(*Y, ft);
+    X = {zt[0] - X[0], zt[1] - X[1]};
+    using DI = Dual<I, 2>;
+    for (int it = 0; it < 8; ++it) {
+      for (int k = 0; k < 2; ++k) {
+        const I w = X[k] - X[k];
+        const double a = 1e-13 * (1.0 + std::fabs(z[k]));
+        X[k] = hull(X[k] + w * I(0.1) + I(-a, a), zt[k]);
+      }
+      const auto gX = c(DI(Fx), DI::variable(X[0], 0), DI::variable(X[1], 1));
+      IMat<I, 2, 2> JX{{{gX[0].v[0], gX[0].v[1]}, {gX[1].v[0], gX[1].v[1]}}};
+      bool ok = true;
+      double contraction = 0.0;
+      const F2 K = detail::root_operator<I, 2>(RootTestMethod::Krawczyk, *Y, zt, ft, JX, X, false, ok,
+                                               contraction);
+      if (!bounded(K)) return true;
+      if (interior(K[0], X[0]) && interior(K[1], X[1])) {
+        const I Lc = intersect(out.L, K[1]), Fzc = intersect(out.Fz, K[0]);
+        if (subset(K[1], out.L) && !Lc.is_empty() && !Fzc.is_empty()) {
+          out.Fz = Fzc;
+          out.L = Lc;
+        }
+        return true;
+      }
+      X = K;
     }
     return true;
   }
 
-  // The piece of cable i that holds the length l (a point).
-  const Piece* piece_at(int i, double l) const {
-    const auto& ps = pieces[i];
-    auto it = std::lower_bound(ps.begin(), ps.end(), l, [](const Piece& p, double v) { return p.L.hi() < v; });
-    if (it == ps.end() || !contains(it->L, l)) return nullptr;
-    return &*it;
-  }
-
-  // An enclosure of cable i's curve over the lengths l (every piece, admissible or not: the mean
-  // value argument of the interval Newton runs along segments that may cross inadmissible parts).
-  F2 curve_hull(int i, const I& l) const {
-    const auto& ps = pieces[i];
-    auto it = std::lower_bound(ps.begin(), ps.end(), l.lo(), [](const Piece& p, double v) { return p.L.hi() < v; });
-    int met = 0;
-    for (auto jt = it; jt != ps.end() && jt->L.lo() <= l.hi(); ++jt) ++met;
-    F2 Fh{I::empty(), I::empty()};
-    for (; it != ps.end() && it->L.lo() <= l.hi(); ++it) {
-      const I li = intersect(it->L, l);
-      if (li.is_empty()) continue;
-      const F2 Fp = met <= 3 ? enclose_on(cable[i], *it, li) : it->F;
-      Fh = {hull(Fh[0], Fp[0]), hull(Fh[1], Fp[1])};
-    }
-    return Fh;
-  }
-
-  // 6 x 6 interval Newton (Hansen-Sengupta) on G(L) = c0 + W F(L).
-  BoxTest newton_lengths(LBox& L, std::array<std::array<double, 2>, kCables>& Fmid) const {
-    std::array<F2, kCables> F;
+  // 3 x 3 interval Newton (Hansen-Sengupta) on G(t).
+  BoxTest newton(std::array<I, 3>& t, std::array<Part, kCables>& at_mid) const {
+    std::array<I, kCables> Fx;
+    horizontal_forces(t, Fx);
+    // The mean value argument needs G on the whole box: every Fx within the traced curve.
+    for (int i = 0; i < kCables; ++i)
+      if (!subset(Fx[i], curve_fx[i])) return BoxTest::Failed;
+    std::array<I, 3> tm;
+    for (int j = 0; j < 3; ++j) tm[j] = I(mid(t[j]));
+    std::array<I, kCables> Fxm;
+    horizontal_forces(tm, Fxm);
+    std::array<I, kCables> slope;  // dFz/dFx over the box
+    thread_local std::vector<Part> parts;
     for (int i = 0; i < kCables; ++i) {
-      F[i] = curve_hull(i, L[i]);
-      if (!bounded(F[i])) return BoxTest::Failed;
-    }
-    std::array<double, kCables> Lm;
-    LBox Lt;
-    std::array<F2, kCables> Fpt;
-    for (int i = 0; i < kCables; ++i) {
-      Lm[i] = mid(L[i]);
-      const Piece* p = piece_at(i, Lm[i]);
-      if (!p) return BoxTest::Failed;
-      Lt[i] = I(Lm[i]);
-      Fpt[i] = enclose_on(cable[i], *p, Lt[i]);
-      Fmid[i] = {mid(Fpt[i][0]), mid(Fpt[i][1])};
-    }
-    std::array<I, 6> ft;
-    IMat<I, 6, 6> JG;
-    std::array<F2, kCables> slope;
-    for (int i = 0; i < kCables; ++i) slope[i] = curve_slope(cable[i], F[i], L[i]);
-    for (int e = 0; e < 6; ++e) {
-      I s = c0[e];
-      for (int i = 0; i < kCables; ++i) {
-        s += Wx[e][i] * Fpt[i][0] + Wz[e][i] * Fpt[i][1];
-        JG[e][i] = Wx[e][i] * slope[i][0] + Wz[e][i] * slope[i][1];
+      if (!curve_at(i, Fxm[i], at_mid[i])) return BoxTest::Failed;
+      const auto& ps = pieces[i];
+      const auto& pm = prefix_min_lo[i];
+      std::size_t k = std::partition_point(pm.begin(), pm.end(), [&](double v) { return v > Fx[i].hi(); }) - pm.begin();
+      bool any = false;
+      for (; k < ps.size() && suffix_max_hi[i][k] >= Fx[i].lo(); ++k) {
+        if (intersect(ps[k].F[0], Fx[i]).is_empty()) continue;
+        slope[i] = any ? hull(slope[i], graph[i][k].dFzdFx) : graph[i][k].dFzdFx;
+        any = true;
       }
-      ft[e] = s;
+      if (!any) return BoxTest::Failed;
+    }
+    std::array<I, 3> ft;
+    IMat<I, 3, 3> JG;
+    for (int r = 0; r < 3; ++r) {
+      const int e = rows_fz_[r];
+      I s = c0[e];
+      for (int i = 0; i < kCables; ++i) s += Wx[e][i] * Fxm[i] + Wz[e][i] * at_mid[i].Fz;
+      ft[r] = s;
+      for (int j = 0; j < 3; ++j) {
+        // dG_e/dt_j = sum_i (Wx_ei + Wz_ei psi_i') dFx_i/dt_j
+        I d = Wx[e][free_[j]] + Wz[e][free_[j]] * slope[free_[j]];
+        for (int k = 0; k < 3; ++k) d += (Wx[e][dep_[k]] + Wz[e][dep_[k]] * slope[dep_[k]]) * M[k][j];
+        JG[r][j] = d;
+      }
+    }
+    if (std::getenv("CATENA_ENUM_PROBE")) {
+      for (int r = 0; r < 3; ++r)
+        std::fprintf(stderr, "  ft [%.4g %.4g]  JG [%.4g %.4g] [%.4g %.4g] [%.4g %.4g]\n", ft[r].lo(), ft[r].hi(), JG[r][0].lo(), JG[r][0].hi(), JG[r][1].lo(), JG[r][1].hi(), JG[r][2].lo(), JG[r][2].hi());
+      for (int i = 0; i < kCables; ++i)
+        std::fprintf(stderr, "  mid %d: Fx [%.6f %.6f] Fz [%.6f %.6f] slope [%.4g %.4g]\n", i, Fxm[i].lo(), Fxm[i].hi(), at_mid[i].Fz.lo(), at_mid[i].Fz.hi(), slope[i].lo(), slope[i].hi());
     }
     if (!bounded(ft)) return BoxTest::Failed;
-    for (const auto& row : JG)
-      if (!bounded(row)) return BoxTest::Failed;
-    const auto Y = approximate_inverse<6>(mid_matrix(JG));
+    const auto Y = approximate_inverse<3>(mid_matrix(JG));
     if (!Y) return BoxTest::Failed;
     bool ok = true;
     double contraction = 0.0;
-    const LBox K = detail::root_operator<I, 6>(RootTestMethod::HansenSengupta, *Y, Lt, ft, JG, L,
-                                               true, ok, contraction);
+    const auto K = detail::root_operator<I, 3>(RootTestMethod::HansenSengupta, *Y, tm, ft, JG, t, true,
+                                               ok, contraction);
     bool inside = ok;
-    LBox out = L;
-    for (int i = 0; i < kCables; ++i) {
-      if (!bounded(std::array<I, 1>{K[i]})) {
+    std::array<I, 3> out = t;
+    for (int j = 0; j < 3; ++j) {
+      if (!bounded(std::array<I, 1>{K[j]})) {
         inside = false;
         continue;
       }
-      out[i] = intersect(K[i], L[i]);
-      if (out[i].is_empty()) return BoxTest::NoSolution;
-      inside = inside && interior(K[i], L[i]);
+      out[j] = intersect(K[j], t[j]);
+      if (out[j].is_empty()) return BoxTest::NoSolution;
+      inside = inside && interior(K[j], t[j]);
     }
-    L = out;
+    t = out;
     return inside ? BoxTest::Unique : BoxTest::Contracted;
   }
 
-  // A box of lengths proved to hold exactly one solution: certify it on the 18 x 18 system.
-  void certify(const LBox& L, const std::array<std::array<double, 2>, kCables>& Fmid) const {
+  std::array<I, 18> box18(const std::array<Part, kCables>& H) const {
+    std::array<I, 18> b;
+    for (int i = 0; i < kCables; ++i) b[3 * i] = H[i].Fx, b[3 * i + 1] = H[i].Fz, b[3 * i + 2] = H[i].L;
+    return b;
+  }
+
+  // A box of t proved to hold exactly one solution: certify it on the 18 x 18 system.
+  void certify(const std::array<I, 3>& t, const std::array<Part, kCables>& at_mid) const {
     ++candidates;
     std::array<double, 18> q;
     for (int i = 0; i < kCables; ++i) {
-      q[3 * i] = Fmid[i][0];
-      q[3 * i + 1] = Fmid[i][1];
-      q[3 * i + 2] = mid(L[i]);
+      q[3 * i] = mid(at_mid[i].Fx);
+      q[3 * i + 1] = mid(at_mid[i].Fz);
+      q[3 * i + 2] = mid(at_mid[i].L);
     }
-    newton(ik, q);
+    catena::newton(ik, q);
     const auto cert = verify_root<I>(ik, q);
     std::array<I, 18> box = cert.enclosure;
     std::string reason;
     if (!cert.certified()) {
       reason = std::string("18x18 Krawczyk: ") + to_string(cert.status);
     } else {
-      for (int i = 0; i < kCables && reason.empty(); ++i)
-        if (!subset(box[3 * i + 2], L[i])) reason = "certified solution outside its box of lengths";
+      for (int j = 0; j < 3 && reason.empty(); ++j)
+        if (!subset(box[3 * free_[j]], t[j])) reason = "certified solution outside its search box";
     }
     if (!reason.empty()) {
-      // Nothing proved about the 18 x 18 solution: report the box of lengths.
-      std::array<I, 18> b;
-      std::array<F2, kCables> F;
-      std::array<std::vector<Part>, kCables> parts;
-      LBox Lc = L;
-      if (enclose_forces(Lc, F, parts, true))
-        for (int i = 0; i < kCables; ++i) b[3 * i] = F[i][0], b[3 * i + 1] = F[i][1], b[3 * i + 2] = L[i];
       std::lock_guard<std::mutex> lock(out_mutex);
-      undecided.push_back({b, reason});
+      undecided.push_back({box18(at_mid), reason});
       return;
     }
-    // Admissibility of the one solution in `box`.
     bool sure = true, impossible = false;
     const I T2 = sqr(I(T));
     for (int i = 0; i < kCables; ++i) {
@@ -461,47 +692,46 @@ struct Enumerator {
       undecided.push_back({box, "one certified solution on an admissibility limit"});
   }
 
-  Prune prune(LBox& L) const {
-    std::array<F2, kCables> F;
-    std::array<std::vector<Part>, kCables> parts;
-    for (int round = 0; round < 6; ++round) {
-      const auto w0 = widths(L);
-      if (!enclose_forces(L, F, parts, true)) return Prune::Empty;
-      if (!contract_equilibrium(L, F, parts)) return Prune::Empty;
-      bool few = true;
-      for (int i = 0; i < kCables; ++i) few = few && parts[i].size() <= 3;
-      if (few) {
-        std::array<std::array<double, 2>, kCables> Fmid;
-        const LBox before = L;
-        const BoxTest t = newton_lengths(L, Fmid);
-        if (t == BoxTest::NoSolution) return Prune::Empty;
-        if (t == BoxTest::Unique) {
-          certify(before, Fmid);
-          return Prune::Unique;
-        }
+  Prune prune(std::array<I, 3>& t) const {
+    std::array<Part, kCables> H;
+    for (int round = 0; round < 4; ++round) {
+      const auto w0 = widths(t);
+      if (!contract(t, H)) return Prune::Empty;
+      std::array<Part, kCables> at_mid;
+      const std::array<I, 3> before = t;
+      const BoxTest r = newton(t, at_mid);
+      if (r == BoxTest::NoSolution) return Prune::Empty;
+      if (r == BoxTest::Unique) {
+        certify(before, at_mid);
+        return Prune::Unique;
       }
-      if (relative_size(L, w0) > 0.8 * kCables) break;
+      if (relative_size(t, w0) > 0.8 * 3) break;
     }
     return Prune::Open;
   }
 
-  // Bisect the cable whose force enclosure is widest (its lengths contribute most uncertainty).
-  int split(const LBox& L) const {
-    std::array<F2, kCables> F;
-    std::array<std::vector<Part>, kCables> parts;
-    LBox Lc = L;
-    const bool ok = enclose_forces(Lc, F, parts, false);
+  int split(const std::array<I, 3>& t) const {
     int best = -1;
-    double s_best = -1.0;
-    for (int i = 0; i < kCables; ++i) {
-      if (width(L[i]) <= opt.min_width * (1.0 + std::fabs(mid(L[i])))) continue;
-      const double s = ok ? width(F[i][0]) + width(F[i][1]) : width(L[i]);
-      if (s > s_best) {
-        s_best = s;
-        best = i;
+    double w_best = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const double w = width(t[j]);
+      if (w <= opt.min_width * (1.0 + mag(t[j]))) continue;
+      if (w > w_best) {
+        w_best = w;
+        best = j;
       }
     }
     return best;
+  }
+
+  // The undecided box of t as an 18-box (forces and lengths from the curves).
+  std::array<I, 18> undecided_box(const std::array<I, 3>& t) const {
+    std::array<I, kCables> Fx;
+    horizontal_forces(t, Fx);
+    std::array<Part, kCables> H;
+    for (int i = 0; i < kCables; ++i)
+      if (!curve_at(i, intersect(Fx[i], I(0.0, T)), H[i])) H[i] = {Fx[i], I(-T, T), I(opt.L_min, opt.L_max)};
+    return box18(H);
   }
 };
 
@@ -518,56 +748,63 @@ IkEnumeration enumerate_ik(const CdprModel& model, const Eigen::Vector3d& C, dou
   IkEnumeration out;
   Enumerator en(model, C, T, opt);
 
-  LBox L0;
   for (int i = 0; i < kCables; ++i) {
     const double L_lo = std::max(opt.L_min, shortest_length(en.cable[i], T));
     if (L_lo >= opt.L_max) return out;  // cable i cannot reach B_i within the limits
-    en.pieces[i] = trace_curve(en.cable[i], L_lo, opt.L_max);
-    out.stats.pieces += long(en.pieces[i].size());
-    if (std::getenv("CATENA_ENUM_DEBUG")) {
-      int adm = 0;
-      for (const Piece& p : en.pieces[i]) adm += may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
-      std::fprintf(stderr, "cable %d: L_lo %.4f, %zu pieces, %d admissible\n", i, L_lo, en.pieces[i].size(), adm);
-      for (const Piece& p : en.pieces[i])
-        if (may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max))
-          std::fprintf(stderr, "   [%.4f %.4f] Fx [%.2f %.2f] Fz [%.2f %.2f]\n", p.L.lo(), p.L.hi(),
-                       p.F[0].lo(), p.F[0].hi(), p.F[1].lo(), p.F[1].hi());
-    }
-    L0[i] = I::empty();
-    for (Piece& p : en.pieces[i]) {
+    std::vector<Piece> ps = trace_curve(en.cable[i], L_lo, opt.L_max);
+    out.stats.pieces += long(ps.size());
+    bool any = false;
+    for (Piece& p : ps) {
       p.admissible = may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
-      if (p.admissible) L0[i] = hull(L0[i], p.L);
+      any = any || p.admissible;
     }
-    if (L0[i].is_empty()) {
+    en.set_pieces(i, std::move(ps));
+    if (!any) {
       out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return out;
     }
   }
   out.stats.seconds_curves = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  // The initial box of t: the Fx range of the admissible parts of the free cables.
+  std::array<I, 3> t0box;
+  for (int j = 0; j < 3; ++j) {
+    std::vector<Part> parts;
+    en.parts_over(en.free_[j], I(0.0, T), false, parts);
+    if (parts.empty()) return out;
+    t0box[j] = Enumerator::hull_of(parts).Fx;
+  }
+  if (const char* probe = std::getenv("CATENA_ENUM_PROBE")) {
+    // Debug: a box of half-width `probe` newtons around the floating-point solution.
+    const IkSolution sol = solve_ik(model, C);
+    const double r = std::atof(probe);
+    std::array<I, 3> t;
+    for (int j = 0; j < 3; ++j) t[j] = I(sol.q[3 * en.free_[j]] - r, sol.q[3 * en.free_[j]] + r);
+    std::fprintf(stderr, "free %d %d %d dep %d %d %d\n", en.free_[0], en.free_[1], en.free_[2], en.dep_[0], en.dep_[1], en.dep_[2]);
+    for (int i = 0; i < 6; ++i) std::fprintf(stderr, "sol cable %d: Fx %.4f Fz %.4f L %.4f; curve Fx [%.3f %.3f]\n", i, sol.q[3*i], sol.q[3*i+1], sol.q[3*i+2], en.curve_fx[i].lo(), en.curve_fx[i].hi());
+    std::array<Part, kCables> H;
+    std::array<I, 3> tc = t;
+    const bool ok = en.contract(tc, H);
+    std::fprintf(stderr, "contract: %d  t [%.4f %.4f] [%.4f %.4f] [%.4f %.4f]\n", int(ok), tc[0].lo(), tc[0].hi(), tc[1].lo(), tc[1].hi(), tc[2].lo(), tc[2].hi());
+    for (int i = 0; i < 6; ++i) std::fprintf(stderr, "  H %d: Fx [%.4f %.4f] Fz [%.4f %.4f] L [%.4f %.4f]\n", i, H[i].Fx.lo(), H[i].Fx.hi(), H[i].Fz.lo(), H[i].Fz.hi(), H[i].L.lo(), H[i].L.hi());
+    std::array<Part, kCables> am;
+    std::array<I, 3> tn = t;
+    const BoxTest bt = en.newton(tn, am);
+    std::fprintf(stderr, "newton: %d  t [%.4f %.4f] [%.4f %.4f] [%.4f %.4f]\n", int(bt), tn[0].lo(), tn[0].hi(), tn[1].lo(), tn[1].hi(), tn[2].lo(), tn[2].hi());
+  }
   BranchAndPruneOptions bp;
   bp.threads = opt.threads;
   bp.max_boxes = opt.max_boxes;
   const auto res = branch_and_prune(
-      L0, [&](LBox& L) { return en.prune(L); }, [&](const LBox& L) { return en.split(L); }, bp);
+      t0box, [&](std::array<I, 3>& t) { return en.prune(t); },
+      [&](const std::array<I, 3>& t) { return en.split(t); }, bp);
   out.stats.boxes = res.boxes;
   out.stats.truncated = res.truncated;
   out.stats.candidates = en.candidates;
   out.solutions = std::move(en.solutions);
   out.undecided = std::move(en.undecided);
-  for (const LBox& L : res.undecided) {
-    LBox Lc = L;
-    std::array<F2, kCables> F;
-    std::array<std::vector<Enumerator::Part>, kCables> parts;
-    std::array<I, 18> b;
-    const bool ok = en.enclose_forces(Lc, F, parts, true);
-    for (int i = 0; i < kCables; ++i) {
-      b[3 * i] = ok ? F[i][0] : I(0.0, T);
-      b[3 * i + 1] = ok ? F[i][1] : I(-T, T);
-      b[3 * i + 2] = L[i];
-    }
-    out.undecided.push_back({b, res.truncated ? "search truncated" : "minimal width reached"});
-  }
+  for (const auto& t : res.undecided)
+    out.undecided.push_back({en.undecided_box(t), res.truncated ? "search truncated" : "minimal width reached"});
   std::sort(out.solutions.begin(), out.solutions.end(),
             [](const CertifiedIk& a, const CertifiedIk& b) { return box_less(a.box, b.box); });
   std::sort(out.undecided.begin(), out.undecided.end(),

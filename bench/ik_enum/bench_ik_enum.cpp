@@ -1,0 +1,43 @@
+// The certified IK enumeration of MARIONET-CRANE at six poses of the z = 2 m slice: time, boxes
+// and solutions with 1 and 2 threads, as ratios against the 1-thread run of the same pose.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "catena/robots/ik_enumeration.hpp"
+#include "catena/robots/robot.hpp"
+
+int main(int argc, char** argv) {
+  const catena::Robot robot = catena::load_robot(std::string(CATENA_ROBOTS_DIR) + "/marionet-crane.json");
+  const catena::CdprModel model(robot);
+  std::vector<Eigen::Vector3d> poses = {{2, 8, 2}, {0, 8, 2}, {4, 8, 2}, {2, 4, 2}, {2, 12, 2}, {5, 14, 2}};
+  if (argc == 4) poses = {{std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3])}};
+  std::printf("%-16s %7s %9s %8s %6s %6s %8s %9s %9s\n", "pose [m]", "threads", "time [s]", "boxes",
+              "sols", "undec", "pieces", "t/t(1)", "curves[s]");
+  for (const auto& C : poses) {
+    double t1 = 0.0;
+    for (int threads : {1, 2}) {
+      catena::IkEnumerationOptions opt;
+      opt.threads = threads;
+      if (std::getenv("CATENA_BENCH_MAXBOXES")) opt.max_boxes = std::atol(std::getenv("CATENA_BENCH_MAXBOXES"));
+      const auto r = catena::enumerate_ik(model, C, robot.tension_limit, opt);
+      if (threads == 1) t1 = r.stats.seconds;
+      char pose[64];
+      std::snprintf(pose, sizeof pose, "(%g, %g, %g)", C.x(), C.y(), C.z());
+      std::printf("%-16s %7d %9.4f %8ld %6zu %6zu %8ld %9.3f %9.4f\n", pose, threads, r.stats.seconds,
+                  r.stats.boxes, r.solutions.size(), r.undecided.size(), r.stats.pieces,
+                  r.stats.seconds / t1, r.stats.seconds_curves);
+      if (threads == 1 && std::getenv("CATENA_BENCH_VERBOSE"))
+        for (const auto& s : r.solutions) {
+          std::printf("   L0 =");
+          for (int i = 0; i < 6; ++i) std::printf(" %.4f", s.q[3 * i + 2]);
+          std::printf("  Fx =");
+          for (int i = 0; i < 6; ++i) std::printf(" %.2f", s.q[3 * i]);
+          std::printf("  width %.2e\n", s.width);
+        }
+    }
+  }
+  return 0;
+}
