@@ -53,8 +53,9 @@ inline double next_down(double x) { return -next_up(-x); }
 // The same for finite x, without branches (the hot paths select with these: the side of the
 // rounding error is data-dependent, and a mispredicted branch costs more than the whole operation).
 inline double next_up_finite(double x) {
-  const auto i = std::bit_cast<std::int64_t>(x + 0.0);  // + 0.0: -0 becomes +0
-  return std::bit_cast<double>(i + (i >= 0 ? 1 : -1));
+  const double y = x + 0.0;  // -0 becomes +0
+  const auto i = std::bit_cast<std::uint64_t>(y);
+  return std::bit_cast<double>(y >= 0.0 ? i + 1 : i - 1);
 }
 inline double next_down_finite(double x) { return -next_up_finite(-x); }
 // c ? a : b, as a bit blend (no branch).
@@ -162,11 +163,14 @@ namespace lanes {
 using v2d = double __attribute__((vector_size(16)));
 using v2i = std::int64_t __attribute__((vector_size(16)));
 
+using v2u = std::uint64_t __attribute__((vector_size(16)));
+
+// Lanes that are not finite (discarded by the callers) must not overflow: unsigned arithmetic.
 inline v2d next_up_finite(v2d x) {
   const v2d zero = {0.0, 0.0};
-  const v2i i = (v2i)(x + zero);  // -0 becomes +0
-  const v2i neg = i < v2i{0, 0};   // -1 where negative
-  return (v2d)(i + 1 + neg + neg);
+  const v2d y = x + zero;                    // -0 becomes +0
+  const v2u neg = (v2u)((v2i)y < v2i{0, 0});  // all ones where negative
+  return (v2d)((v2u)y + 1 + neg + neg);      // +1, or -1 where negative
 }
 inline v2d select(v2i m, v2d a, v2d b) { return (v2d)(((v2i)a & m) | ((v2i)b & ~m)); }
 inline v2i finite(v2d x) {
