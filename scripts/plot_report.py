@@ -20,7 +20,7 @@ from matplotlib.patches import Polygon  # noqa: E402
 CABLE_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                  "#7f7f7f", "#bcbd22", "#17becf"]
 REGION_COLOURS = ["#999999", "#6baed6", "#fd8d3c", "#74c476", "#9e9ac8", "#fdd0a2"]
-STYLE = {"tension": "-", "length": "--", "altitude": ":", "singular": "-"}
+STYLE = {"tension": "-", "slack": "-.", "length": "--", "altitude": ":", "singular": "-"}
 
 
 def load(path):
@@ -34,7 +34,7 @@ def load(path):
 def arc_label(arc):
     if arc["kind"] == "singular":
         return "S"
-    prefix = {"tension": "S", "length": "L", "altitude": "h"}[arc["kind"]]
+    prefix = {"tension": "S", "slack": "Z", "length": "L", "altitude": "h"}[arc["kind"]]
     return prefix + "".join(str(c) for c in arc["leading"])
 
 

@@ -34,7 +34,7 @@ std::vector<double> get_nums(const json& j) {
   return v;
 }
 
-const std::set<std::string> kKinds{"tension", "length", "altitude", "singular"};
+const std::set<std::string> kKinds{"tension", "slack", "length", "altitude", "singular"};
 
 }  // namespace
 

@@ -20,6 +20,7 @@ namespace catena::workspace {
 namespace {
 
 constexpr int n = 6;
+constexpr double kSlackTension = 1.0;  // [N]
 constexpr int Q = 3 * n;
 using Qv = std::array<double, Q>;
 
@@ -119,6 +120,9 @@ class Tracer {
     if (model_.n() != n) throw std::invalid_argument("the tracer handles robots with 6 cables; " + robot.name + " has " + std::to_string(model_.n()));
     for (int j = 0; j < n; ++j)
       cons_.push_back({{"tension", j + 1}, {opt.exact_tension ? LimitKind::tension_a : LimitKind::tension_b, j, opt.T}, 1.0});
+    // An ideal cable's IK degenerates as its tension vanishes: its lower bound (1 N) is a border.
+    if (opt.ideal)
+      for (int j = 0; j < n; ++j) cons_.push_back({{"slack", j + 1}, {LimitKind::tension_b, j, kSlackTension}, -1.0});
     if (std::isfinite(opt.L_max))
       for (int j = 0; j < n; ++j) cons_.push_back({{"length", j + 1}, {LimitKind::length, j, opt.L_max}, 1.0});
     if (std::isfinite(opt.h_min))
@@ -259,9 +263,16 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
   double eps = opt_.step * 0.25;
   const std::vector<double> floor = q_floor(0);
   bool all_certified = true;
+  Eigen::Matrix<double, Q, 1> dq_prev = Eigen::Matrix<double, Q, 1>::Zero();
+  double p_prev = p;
   while (std::fabs(p - p0) < opt_.range) {
     const auto dq = parameter_derivative(make, p, q);
-    const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, floor, sopt_);
+    Eigen::Matrix<double, Q, 1> d2;
+    const bool have_d2 = p != p_prev;
+    if (have_d2) d2 = (dq - dq_prev) / (p - p_prev);
+    dq_prev = dq;
+    p_prev = p;
+    const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, floor, sopt_, have_d2 ? &d2 : nullptr);
     tests_ += st.tests;
     if (!st.ok) {
       Seed s{branch, axis == 0 ? p : fixed, axis == 0 ? fixed : p, q, axis, "extremal search " + dir};
@@ -373,6 +384,10 @@ std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axi
   Polyline path{first};
   double eps = opt_.certified ? opt_.step * 0.25 : opt_.step;
   bool switched = false;
+  // dz/dp at the previous vertex (same axis): a second-order predictor.
+  Eigen::Matrix<double, N, 1> dz_prev = Eigen::Matrix<double, N, 1>::Zero();
+  double p_prev = 0.0;
+  int axis_prev = -1;
   for (int it = 0; it < opt_.max_vertices; ++it) {
     auto make = [&](double pp) { return fam.make(axis, pp, z); };
     const auto dz = parameter_derivative(make, p, z);
@@ -394,7 +409,13 @@ std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axi
       continue;
     }
     switched = false;
-    const StepResult<N> st = continuation_step(make, p, z, dz, sgn * eps, floor, sopt_);
+    Eigen::Matrix<double, N, 1> d2;
+    const bool have_d2 = axis_prev == axis && p != p_prev;
+    if (have_d2) d2 = (dz - dz_prev) / (p - p_prev);
+    dz_prev = dz;
+    p_prev = p;
+    axis_prev = axis;
+    const StepResult<N> st = continuation_step(make, p, z, dz, sgn * eps, floor, sopt_, have_d2 ? &d2 : nullptr);
     tests_ += st.tests;
     const P2 here = pose(z, axis, p);
     if (!st.ok) {

@@ -1,5 +1,5 @@
 // One continuation step along a one-parameter family of square systems F_p(z) = 0, p the fixed
-// pose coordinate: Euler predictor z + eps dz/dp, then either the Kantorovich test of F_{p+eps} at
+// pose coordinate: predictor z + eps dz/dp (+ eps^2/2 d2z/dp2 from the previous point when known), then either the Kantorovich test of F_{p+eps} at
 // the predicted point (certified mode: the largest eps in eps0, eps0/2, ... that passes), or a
 // plain Newton with halving (--float). Newton then refines the predicted point; in certified mode
 // the step counts as certified only if Newton stayed within the ball r0 of the theorem.
@@ -62,13 +62,14 @@ Eigen::Matrix<double, int(NN), 1> parameter_derivative(const Make& make, double 
 template <class Make, std::size_t NN>
 StepResult<NN> continuation_step(const Make& make, double p, const std::array<double, NN>& z,
                                  const Eigen::Matrix<double, int(NN), 1>& dzdp, double eps0,
-                                 const std::vector<double>& floor, const StepOptions& opt) {
+                                 const std::vector<double>& floor, const StepOptions& opt,
+                                 const Eigen::Matrix<double, int(NN), 1>* d2zdp2 = nullptr) {
   constexpr int N = int(NN);
   StepResult<NN> r;
   const std::vector<double> scale = unknown_scale(z, floor);
   for (double eps = eps0; std::fabs(eps) >= opt.eps_min; eps *= 0.5) {
     std::array<double, N> zp;
-    for (int k = 0; k < N; ++k) zp[k] = z[k] + eps * dzdp(k);
+    for (int k = 0; k < N; ++k) zp[k] = z[k] + eps * dzdp(k) + (d2zdp2 ? 0.5 * eps * eps * (*d2zdp2)(k) : 0.0);
     const auto sys = make(p + eps);
     if (opt.certify) {
       KantorovichOptions ko;

@@ -1,0 +1,99 @@
+// catena figures --paper: the paper's figures for MARIONET-CRANE into out/figures/, and the time
+// per stage against the paper's. Figures that need what the trace did not find (a crossing for
+// Fig. 3 and 4) are listed as not produced, with the reason.
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "catena/robots/robot.hpp"
+#include "catena/workspace/tracer.hpp"
+#include "command.hpp"
+
+namespace catena::app {
+std::filesystem::path resolve_robot(const std::string& arg);  // cmd_plot.cpp
+void run_plot(const std::vector<std::string>& args);          // cmd_plot.cpp
+}  // namespace catena::app
+
+namespace {
+
+namespace fs = std::filesystem;
+using catena::app::InputError;
+
+struct FigArgs {
+  bool paper = false;
+  std::string out = "out/figures";
+};
+
+catena::workspace::Report run_trace(const catena::Robot& r, catena::workspace::TraceOptions o, const std::string& label) {
+  o.progress = [label](const std::string& stage, const std::string& msg) { catena::app::progress(label + " " + stage, msg); };
+  return catena::workspace::trace(r, o);
+}
+
+void save(const fs::path& p, const catena::workspace::Report& rep) {
+  catena::app::write_file_atomically(p, catena::workspace::to_json_text(rep));
+}
+
+int run_figures(const FigArgs& a) {
+  if (!a.paper) throw InputError("figures: only --paper is implemented");
+  const catena::Robot r = catena::load_robot(catena::app::resolve_robot("marionet-crane"));
+  const fs::path dir(a.out);
+  fs::create_directories(dir);
+  catena::workspace::TraceOptions o;
+  o.z = r.slice.z;
+  o.rpy = r.slice.rpy;
+  o.T = r.tension_limit;
+  o.start_x = r.slice.start.x();
+  o.start_y = r.slice.start.y();
+  const auto main = run_trace(r, o, "T=505");
+  save(dir / "marionet-crane.json", main);
+  const std::string rep = (dir / "marionet-crane.json").string();
+  std::ostringstream notes;
+  catena::app::run_plot({rep, "-o", (dir / "fig1.png").string(), "--arcs", "first", "--no-regions", "--title",
+                         "Fig. 1: arcs from the first extremal poses"});
+  catena::app::run_plot({rep, "-o", (dir / "fig2.png").string(), "--no-regions", "--title", "Fig. 2: border after completion"});
+  if (main.crossings.empty()) {
+    notes << "fig3, fig4: not produced: the trace found no crossing of arcs on different IK solutions\n";
+  } else {
+    const auto& c = main.crossings[0];
+    std::ostringstream zoom;
+    zoom << c.x - 1 << "," << c.x + 1 << "," << c.y - 1 << "," << c.y + 1;
+    catena::app::run_plot({rep, "-o", (dir / "fig4.png").string(), "--zoom", zoom.str(), "--title",
+                           "Fig. 4: crossing and singular curve"});
+    notes << "fig3: not produced: the probe plot (H_j along the axes from M) is not written yet; data in crossings[].probes\n";
+  }
+  catena::app::run_plot({rep, "-o", (dir / "fig5.png").string(), "--title", "Fig. 5: regions per sheet of IK solutions"});
+  // Fig. 6: the workspace for L0 <= 25 m (no tension limit in effect) against the one for T = 505 N.
+  catena::workspace::TraceOptions o25 = o;
+  o25.T = 1e5;
+  o25.L_max = 25.0;
+  const auto w25 = run_trace(r, o25, "L<=25");
+  save(dir / "marionet-crane-L25.json", w25);
+  catena::app::run_plot({(dir / "marionet-crane-L25.json").string(), "-o", (dir / "fig6.png").string(), "--compare", rep,
+                         "--label-a", "W25 (L0 <= 25 m)", "--label-b", "T = 505 N", "--title", "Fig. 6: W25 against T = 505 N"});
+  std::ostringstream table;
+  table << "stage                               catena [s]   paper (Maple + ALIAS)\n";
+  auto row = [&](const char* name, double s, const char* paper) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%-36s%10.3f   %s\n", name, s, paper);
+    table << buf;
+  };
+  row("extremal poses from the start pose", main.timings.at("extremal"), "5 min");
+  row("border arcs (continuation+completion)", main.timings.at("continuation") + main.timings.at("completion"), "15 min");
+  row("crossings + singular arcs", main.timings.at("crossings") + main.timings.at("singular"), "30 min");
+  row("regions", main.timings.at("regions"), "-");
+  row("total", main.timings.at("total"), "50 min");
+  catena::app::write_file_atomically(dir / "timings.txt", table.str() + "\n" + notes.str());
+  std::fputs((table.str() + notes.str()).c_str(), stdout);
+  return 0;
+}
+
+const bool registered = catena::app::register_command(
+    {"figures", "the paper's figures for MARIONET-CRANE (out/figures/) and the time per stage",
+     [](CLI::App& sub) -> std::function<int()> {
+       auto a = std::make_shared<FigArgs>();
+       sub.add_flag("--paper", a->paper, "Fig. 1 to 6 of the paper");
+       sub.add_option("-o,--output", a->out, "folder")->capture_default_str();
+       return [a] { return run_figures(*a); };
+     }});
+
+}  // namespace

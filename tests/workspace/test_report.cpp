@@ -1,0 +1,84 @@
+// The report's JSON round-trips, and tampered or malformed reports are rejected.
+#include <gtest/gtest.h>
+
+#include "catena/workspace/report.hpp"
+
+using namespace catena::workspace;
+
+namespace {
+
+Report sample() {
+  Report r;
+  r.robot = "R";
+  r.cables = 6;
+  r.slice.z = 2;
+  r.slice.T = 505;
+  r.slice.start_x = 2;
+  r.slice.start_y = 8;
+  r.anchors.assign(6, {1, 2, 3});
+  Arc a;
+  a.id = 0;
+  a.kind = "tension";
+  a.leading = {{"tension", 4}};
+  a.start = "extremal x+";
+  a.stop_forward = "end-point";
+  a.stop_backward = "closed";
+  Vertex v;
+  v.x = 1.5;
+  v.y = -2.25;
+  v.q.assign(18, 0.125);
+  v.certified = true;
+  v.residual = 1e-15;
+  a.vertices = {v, v};
+  r.arcs.push_back(a);
+  EndPoint e;
+  e.leading = {{"tension", 4}, {"length", 5}};
+  e.q.assign(18, 1.0);
+  r.end_points.push_back(e);
+  Region g;
+  g.polygon = {{0, 0}, {1, 0}, {0, 1}};
+  g.area = 0.5;
+  r.regions.push_back(g);
+  r.timings["total"] = 0.5;
+  r.counts["arcs"] = 1;
+  return r;
+}
+
+}  // namespace
+
+TEST(Report, RoundTrip) {
+  const Report r = sample();
+  const std::string text = to_json_text(r);
+  const Report s = report_from_json_text(text);
+  EXPECT_EQ(to_json_text(s), text);
+  ASSERT_EQ(s.arcs.size(), 1u);
+  EXPECT_EQ(s.arcs[0].cables(), std::vector<int>{4});
+  EXPECT_TRUE(s.arcs[0].vertices[0].certified);
+  EXPECT_EQ(s.arcs[0].vertices[0].x, 1.5);
+  EXPECT_EQ(s.end_points[0].leading[1].kind, "length");
+}
+
+TEST(Report, RejectsTampering) {
+  const std::string good = to_json_text(sample());
+  auto tampered = [&](auto change) {
+    nlohmann::json j = nlohmann::json::parse(good);
+    change(j);
+    return j.dump();
+  };
+  EXPECT_NO_THROW(report_from_json_text(tampered([](nlohmann::json&) {})));
+  EXPECT_THROW(report_from_json_text(good.substr(0, good.size() / 2)), std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j["schema"] = "other/1"; })), std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j["arcs"][0]["kind"] = "magic"; })), std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j["arcs"][0]["leading"][0] = 5; })), std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j["arcs"][0]["vertices"][0]["certified"] = 1; })),
+               std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j["arcs"][0]["vertices"][1]["q"].erase(0); })),
+               std::runtime_error);
+  EXPECT_THROW(report_from_json_text(tampered([](auto& j) { j.erase("regions"); })), std::runtime_error);
+}
+
+TEST(Report, CsvHasOneRowPerVertex) {
+  const std::string csv = polylines_csv(sample());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find("0,0,tension,4,1,1.5,-2.25,1"), std::string::npos);
+}
