@@ -1,0 +1,81 @@
+// catena compare A.json B.json [-o diff.json] [--plot diff.png]: arcs matched by branch and
+// leading constraints, their Hausdorff distances, what one report has and the other lacks, areas
+// and counts (verify/compare.hpp); the overlay plot by scripts/plot_compare.py.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "catena/verify/compare.hpp"
+#include "catena/workspace/report.hpp"
+#include "command.hpp"
+
+namespace {
+
+using catena::app::InputError;
+namespace fs = std::filesystem;
+
+struct CompareArgs {
+  std::string a, b, output, plot;
+};
+
+catena::workspace::Report read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read report " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return catena::workspace::report_from_json_text(ss.str());
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run_compare(const CompareArgs& a) {
+  const auto A = read(a.a), B = read(a.b);
+  const catena::verify::Comparison c = catena::verify::compare_reports(A, B);
+  nlohmann::json j = catena::verify::to_json(c);
+  j["a"] = a.a;
+  j["b"] = a.b;
+  if (!a.output.empty()) catena::app::write_file_atomically(a.output, j.dump(1) + "\n");
+  std::printf("%-28s %6s %6s %12s\n", "arc (branch, leading)", "A", "B", "Hausdorff [m]");
+  for (const auto& m : c.matched)
+    std::printf("%-28s %6d %6d %12.3g\n", m.key.c_str(), m.arc_a, m.arc_b, m.hausdorff);
+  for (const auto& [k, id] : c.only_a) std::printf("%-28s %6d %6s %12s\n", k.c_str(), id, "-", "only in A");
+  for (const auto& [k, id] : c.only_b) std::printf("%-28s %6s %6d %12s\n", k.c_str(), "-", id, "only in B");
+  std::printf("union area: A %.6g m^2, B %.6g m^2, difference %.3g m^2\n", c.area_a, c.area_b, c.area_b - c.area_a);
+  for (const auto& [n, x, y] : c.counts) std::printf("%-16s A %8ld  B %8ld\n", n.c_str(), x, y);
+  if (!a.plot.empty()) {
+    const fs::path script = fs::path(CATENA_ROBOTS_DIR).parent_path() / "scripts" / "plot_compare.py";
+    const fs::path tmp = fs::path(a.plot).replace_extension(".tmp.png");
+    const std::string cmd = "/usr/bin/python3 " + quote(script.string()) + " " + quote(a.a) + " " + quote(a.b) + " " +
+                            quote(tmp.string());
+    if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp)) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError("the plot script failed (" + script.string() + ")");
+    }
+    fs::rename(tmp, a.plot);
+  }
+  return 0;
+}
+
+const bool registered = catena::app::register_command({
+    "compare", "compare two workspace reports: matched arcs, Hausdorff distances, areas, counts",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<CompareArgs>();
+      sub.add_option("A", a->a, "first report")->required();
+      sub.add_option("B", a->b, "second report")->required();
+      sub.add_option("-o,--output", a->output, "diff.json (written atomically)");
+      sub.add_option("--plot", a->plot, "overlay plot (PNG, matplotlib via /usr/bin/python3)");
+      return [a] { return run_compare(*a); };
+    }});
+
+}  // namespace

@@ -1,0 +1,87 @@
+// catena verify REPORT -o verified.json: re-proves every item of a workspace report from the robot
+// file alone (verify/verify.hpp). Exit 0 when everything is certified (or --allow-uncertain),
+// 1 when something is not, 2 for bad input.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "catena/verify/verify.hpp"
+#include "catena/workspace/report.hpp"
+#include "command.hpp"
+
+namespace {
+
+using catena::app::InputError;
+
+struct VerifyArgs {
+  std::string report, output, robot;
+  int precision = 53, threads = 1;
+  bool allow_uncertain = false, hansen_sengupta = false, no_pieces = false;
+  double tolerance = 1e-9, max_hausdorff = 0.0;
+};
+
+catena::workspace::Report read_report(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read report " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return catena::workspace::report_from_json_text(ss.str());
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+int run_verify(const VerifyArgs& a) {
+  if (a.threads < 1) throw InputError("--threads must be at least 1");
+  if (a.precision != 53 && a.precision != 113 && a.precision != 256)
+    throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(a.precision) + ")");
+  if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
+  if (!(a.max_hausdorff >= 0.0)) throw InputError("--max-hausdorff must be >= 0");
+  const catena::workspace::Report rep = read_report(a.report);
+  catena::verify::VerifyOptions o;
+  o.precision = a.precision;
+  o.threads = a.threads;
+  o.hansen_sengupta = a.hansen_sengupta;
+  o.tolerance = a.tolerance;
+  o.max_hausdorff = a.max_hausdorff;
+  o.pieces = !a.no_pieces;
+  o.robot_file = a.robot;
+  o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
+  catena::verify::VerificationResult res;
+  try {
+    res = catena::verify::verify_report(rep, o);
+  } catch (const catena::verify::InputError& e) {
+    throw InputError(e.what());
+  }
+  const nlohmann::json out = catena::verify::to_json(res);
+  if (!a.output.empty()) catena::app::write_file_atomically(a.output, out.dump(1) + "\n");
+  catena::app::progress("verify", std::to_string(res.certified) + " of " + std::to_string(res.items.size()) +
+                                      " items certified, Hausdorff bound " + std::to_string(res.hausdorff) + " m");
+  std::printf("%-16s %10s %14s\n", "kind", "certified", "not certified");
+  for (const auto& [kind, n] : res.by_kind) std::printf("%-16s %10d %14d\n", kind.c_str(), n.first, n.second);
+  int shown = 0;
+  for (const auto& it : res.items)
+    if (!it.certified && shown++ < 10)
+      std::printf("not certified: %s arc %d index %d: %s\n", it.kind.c_str(), it.arc, it.index, it.reason.c_str());
+  return res.all_certified() || a.allow_uncertain ? 0 : 1;
+}
+
+const bool registered = catena::app::register_command({
+    "verify", "prove every item of a workspace report again, from the robot file alone",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto a = std::make_shared<VerifyArgs>();
+      sub.add_option("report", a->report, "report.json written by catena trace")->required();
+      sub.add_option("-o,--output", a->output, "verified.json (written atomically)");
+      sub.add_option("--robot", a->robot, "robot file (default: robots/<name>.json of the report's robot)");
+      sub.add_option("--precision", a->precision, "53 (double intervals), 113 or 256 (MPFR bits)");
+      sub.add_option("--threads", a->threads, "OpenMP threads");
+      sub.add_option("--tolerance", a->tolerance, "box radius relative to each reported number (default 1e-9)");
+      sub.add_option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
+      sub.add_flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");
+      sub.add_flag("--no-pieces", a->no_pieces, "verify vertices and points only (arcs then stay uncertified)");
+      sub.add_flag("--allow-uncertain", a->allow_uncertain, "exit 0 even when something is not certified");
+      return [a] { return run_verify(*a); };
+    }});
+
+}  // namespace

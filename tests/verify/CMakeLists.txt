@@ -1,0 +1,12 @@
+if(TARGET catena::verify)
+  catena_test(test_verify SOURCES test_verify.cpp LIBS catena::verify)
+  # The command: exit codes (2: bad input) and output.
+  if(TARGET catena)
+    set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/mc_z2_subset.json)
+    add_test(NAME verify_cli_certified COMMAND sh -c "$<TARGET_FILE:catena> -q verify ${fixture} --threads 2 -o ${CMAKE_CURRENT_BINARY_DIR}/verified.json >/dev/null && grep -q '\"not_certified\": 0' ${CMAKE_CURRENT_BINARY_DIR}/verified.json")
+    add_test(NAME verify_cli_bad_precision COMMAND sh -c "$<TARGET_FILE:catena> -q verify ${fixture} --precision 7 -o ${CMAKE_CURRENT_BINARY_DIR}/never.json; test $? -eq 2 && test ! -e ${CMAKE_CURRENT_BINARY_DIR}/never.json")
+    add_test(NAME verify_cli_missing_robot COMMAND sh -c "$<TARGET_FILE:catena> -q verify ${fixture} --robot /nonexistent.json; test $? -eq 2")
+    add_test(NAME verify_cli_unreadable COMMAND sh -c "$<TARGET_FILE:catena> -q verify /nonexistent/report.json; test $? -eq 2")
+    add_test(NAME compare_cli COMMAND sh -c "$<TARGET_FILE:catena> -q compare ${fixture} ${fixture} -o ${CMAKE_CURRENT_BINARY_DIR}/diff.json >/dev/null && grep -q '\"max_hausdorff\": 0' ${CMAKE_CURRENT_BINARY_DIR}/diff.json")
+  endif()
+endif()

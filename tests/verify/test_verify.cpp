@@ -1,0 +1,244 @@
+// verify/: a report written by the tracer re-proves item by item; tampered reports are refused
+// exactly where they were touched; bad input is rejected.
+//
+// Fixture: data/mc_z2_subset.json, cut from `catena trace marionet-crane` (z = 2 m, T = 505 N,
+// certified): arc 3 complete between end-points 1 and 3, arcs 0 and 2 truncated, all 4 end-points.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "catena/interval/interval.hpp"
+#include "catena/robots/systems.hpp"
+#include "catena/verify/compare.hpp"
+#include "catena/verify/families.hpp"
+#include "catena/verify/verify.hpp"
+#include "catena/workspace/report.hpp"
+
+namespace {
+
+using namespace catena;
+using namespace catena::verify;
+using workspace::Report;
+
+Report fixture() {
+  std::ifstream in(std::string(CATENA_SOURCE_DIR) + "/tests/verify/data/mc_z2_subset.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return workspace::report_from_json_text(ss.str());
+}
+
+VerificationResult run(const Report& r, VerifyOptions o = {}) { return verify_report(r, o); }
+
+// The items that are not certified, as "kind arc index".
+std::set<std::string> refused(const VerificationResult& v) {
+  std::set<std::string> s;
+  for (const auto& it : v.items)
+    if (!it.certified) s.insert(it.kind + " " + std::to_string(it.arc) + " " + std::to_string(it.index));
+  return s;
+}
+
+const ItemResult& find(const VerificationResult& v, const std::string& kind, int arc, int index) {
+  for (const auto& it : v.items)
+    if (it.kind == kind && it.arc == arc && it.index == index) return it;
+  throw std::runtime_error("no item " + kind);
+}
+
+std::size_t arc_index(const Report& r, int id) {
+  for (std::size_t a = 0; a < r.arcs.size(); ++a)
+    if (r.arcs[a].id == id) return a;
+  throw std::runtime_error("no arc");
+}
+
+TEST(Verify, EveryItemOfTheTracersReportIsCertifiedInDouble) {
+  const Report r = fixture();
+  const VerificationResult v = run(r);
+  for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.arc << " " << it.index << ": " << it.reason;
+  int vertices = 0;
+  for (const auto& a : r.arcs) vertices += int(a.vertices.size());
+  EXPECT_EQ(v.by_kind.at("vertex").first, vertices);
+  EXPECT_EQ(v.by_kind.at("piece").first, vertices - int(r.arcs.size()));
+  EXPECT_EQ(v.by_kind.at("end_point").first, int(r.end_points.size()));
+  EXPECT_EQ(v.by_kind.at("arc").first, int(r.arcs.size()));
+  // The tracer's Newton points are accurate: the certified distance to the true solution is
+  // far below the box (1e-9 relative), and the polygon follows the border to within millimetres.
+  for (const auto& it : v.items) {
+    if (it.kind == "vertex") EXPECT_LT(it.radius, 1e-10);
+    if (it.kind == "arc") {
+      EXPECT_GT(it.hausdorff, 0.0);
+      EXPECT_LT(it.hausdorff, 5e-3);
+    }
+  }
+}
+
+TEST(Verify, SameStatusAt113Bits) {
+  Report r = fixture();
+  r.arcs.resize(1);  // arc 0 (40 vertices) and the end-points: MPFR is slow
+  r.arcs[0].vertices.resize(12);
+  const VerificationResult d = run(r);
+  VerifyOptions o;
+  o.precision = 113;
+  const VerificationResult m = run(r, o);
+  ASSERT_EQ(d.items.size(), m.items.size());
+  for (std::size_t i = 0; i < d.items.size(); ++i) {
+    EXPECT_EQ(d.items[i].certified, m.items[i].certified) << d.items[i].kind << " " << d.items[i].index;
+    EXPECT_TRUE(m.items[i].certified) << m.items[i].reason;
+  }
+}
+
+TEST(Verify, ResultsDoNotDependOnTheThreadCount) {
+  const Report r = fixture();
+  VerifyOptions o;
+  o.threads = 1;
+  const std::string one = to_json(run(r, o)).dump();
+  o.threads = 2;
+  EXPECT_EQ(one, to_json(run(r, o)).dump());
+}
+
+// ---- tampering ---------------------------------------------------------------------------
+// Touching vertex k of an arc refuses vertex k and the pieces k-1 and k (and so the arc); every
+// other item stays certified.
+std::set<std::string> touched(int arc, int k, int last) {
+  std::set<std::string> s = {"vertex " + std::to_string(arc) + " " + std::to_string(k),
+                             "arc " + std::to_string(arc) + " " + std::to_string(arc)};
+  if (k > 0) s.insert("piece " + std::to_string(arc) + " " + std::to_string(k - 1));
+  if (k < last) s.insert("piece " + std::to_string(arc) + " " + std::to_string(k));
+  return s;
+}
+
+TEST(Verify, MovingOneVertexByAMicrometreIsRefused) {
+  Report r = fixture();
+  const std::size_t a = arc_index(r, 3);
+  const int k = 13;
+  auto& V = r.arcs[a].vertices;
+  // Perpendicular to the arc.
+  const double tx = V[k + 1].x - V[k - 1].x, ty = V[k + 1].y - V[k - 1].y, n = std::hypot(tx, ty);
+  V[k].x += -ty / n * 1e-6;
+  V[k].y += tx / n * 1e-6;
+  const VerificationResult v = run(r);
+  EXPECT_EQ(refused(v), touched(3, k, int(V.size()) - 1));
+  EXPECT_NE(find(v, "vertex", 3, k).reason.find("no unique solution"), std::string::npos);
+}
+
+TEST(Verify, MovingOneVertexAlongX) {
+  Report r = fixture();
+  const std::size_t a = arc_index(r, 0);
+  r.arcs[a].vertices[20].x += 1e-6;
+  EXPECT_EQ(refused(run(r)), touched(0, 20, 39));
+}
+
+TEST(Verify, ChangingOneIkUnknownInItsSixthDigitIsRefused) {
+  Report r = fixture();
+  const std::size_t a = arc_index(r, 3);
+  double& q = r.arcs[a].vertices[5].q[7];  // Fz of cable 3
+  const double e = std::pow(10.0, std::floor(std::log10(std::fabs(q))) - 5);  // 6th significant digit
+  q += e;
+  EXPECT_EQ(refused(run(r)), touched(3, 5, int(r.arcs[a].vertices.size()) - 1));
+}
+
+TEST(Verify, SwappingTheLeadingCableRefusesTheWholeArcOnly) {
+  Report r = fixture();
+  const std::size_t a = arc_index(r, 3);
+  r.arcs[a].leading[0].cable = 4;  // was 3
+  const VerificationResult v = run(r);
+  std::set<std::string> expect;
+  const int nv = int(r.arcs[a].vertices.size());
+  for (int k = 0; k < nv; ++k) expect.insert("vertex 3 " + std::to_string(k));
+  for (int k = 0; k + 1 < nv; ++k) expect.insert("piece 3 " + std::to_string(k));
+  expect.insert("arc 3 3");
+  EXPECT_EQ(refused(v), expect);
+}
+
+// Deleting a vertex falsifies nothing: the remaining polygon still follows the true border, so
+// every vertex and the longer piece still certify. What changes is the piece's Hausdorff bound;
+// with a limit between the old and the new bound, exactly the merged piece (and its arc) is refused.
+TEST(Verify, DeletingAVertexWidensThePieceBound) {
+  Report r = fixture();
+  const std::size_t a = arc_index(r, 3);
+  const int k = 13;
+  const VerificationResult before = run(r);
+  const double h_old = std::max(find(before, "piece", 3, k - 1).hausdorff, find(before, "piece", 3, k).hausdorff);
+  r.arcs[a].vertices.erase(r.arcs[a].vertices.begin() + k);
+  const VerificationResult after = run(r);
+  EXPECT_TRUE(after.all_certified());
+  const double h_new = find(after, "piece", 3, k - 1).hausdorff;
+  EXPECT_GT(h_new, 2.0 * h_old);  // twice as long: about four times the sagitta
+  VerifyOptions o;
+  o.max_hausdorff = std::sqrt(h_old * h_new);
+  // Bounds of other pieces may exceed the limit too; compare with the untouched report.
+  const auto base = refused(run(fixture(), o));
+  auto got = refused(run(r, o));
+  EXPECT_TRUE(got.count("piece 3 " + std::to_string(k - 1)));
+  EXPECT_FALSE(base.count("piece 3 " + std::to_string(k - 1)));
+  EXPECT_FALSE(base.count("piece 3 " + std::to_string(k)));
+}
+
+TEST(Verify, AnEndPointMovedOffIsRefused) {
+  Report r = fixture();
+  r.end_points[2].y += 1e-6;
+  const auto s = refused(run(r));
+  EXPECT_EQ(s, (std::set<std::string>{"end_point -1 " + std::to_string(r.end_points[2].id)}));
+}
+
+// ---- bad input ---------------------------------------------------------------------------
+TEST(Verify, BadInput) {
+  Report r = fixture();
+  VerifyOptions o;
+  o.robot_file = "/nonexistent/robot.json";
+  EXPECT_THROW(run(r, o), InputError);
+  o = {};
+  o.precision = 7;
+  EXPECT_THROW(run(r, o), InputError);
+  Report moved = r;
+  moved.anchors[2][0] += 0.01;
+  EXPECT_THROW(run(moved), InputError);
+  Report unknown = r;
+  unknown.robot = "no-such-robot";
+  EXPECT_THROW(run(unknown), InputError);
+}
+
+// ---- the verifier's families are the model's systems ------------------------------------
+TEST(Verify, ArcFamilyAgreesWithBorderSystem) {
+  const Report r = fixture();
+  const Robot robot = robot_for_report(r, {});
+  const CdprModel m = model_for_report(r, robot);
+  const Limit lim{LimitKind::tension_b, 2, 505.0};
+  const ArcFamily fam{&m, lim, 2.0};
+  const auto& v = r.arcs[arc_index(r, 3)].vertices[4];
+  const FixedParameter<ArcFamily> fixed{&fam, ArcFamily::X, v.x};
+  const BorderSystem<6, 1> bs(m, {lim}, Eigen::Vector3d(v.x, v.y, 2.0), 1);
+  std::array<Interval, 19> u;
+  for (int k = 0; k < 18; ++k) u[k] = Interval(v.q[k]) + Interval(-1e-9, 1e-9);
+  u[18] = Interval(v.y);
+  std::array<Interval, 19> f1, f2;
+  fixed(u, f1);
+  bs(u, f2);
+  for (int i = 0; i < 19; ++i) EXPECT_EQ(f1[i], f2[i]) << i;
+}
+
+// ---- compare -----------------------------------------------------------------------------
+TEST(Compare, AReportAgainstItselfAndAgainstAShiftedCopy) {
+  const Report r = fixture();
+  const Comparison same = compare_reports(r, r);
+  EXPECT_EQ(same.matched.size(), r.arcs.size());
+  EXPECT_EQ(same.max_hausdorff, 0.0);
+  Report s = r;
+  for (auto& v : s.arcs[0].vertices) v.y += 1e-3;  // arc 0 moved by 1 mm
+  s.arcs.pop_back();                               // arc 3 missing
+  const Comparison c = compare_reports(r, s);
+  EXPECT_EQ(c.matched.size(), r.arcs.size() - 1);
+  ASSERT_EQ(c.only_a.size(), 1u);
+  EXPECT_EQ(c.only_a[0].second, r.arcs.back().id);
+  EXPECT_TRUE(c.only_b.empty());
+  for (const auto& m : c.matched) {
+    if (m.arc_a == r.arcs[0].id) {
+      EXPECT_GT(m.hausdorff, 0.2e-3);  // vertical shift of a slanted arc
+      EXPECT_LE(m.hausdorff, 1e-3 + 1e-12);
+    } else {
+      EXPECT_EQ(m.hausdorff, 0.0);
+    }
+  }
+}
+
+}  // namespace

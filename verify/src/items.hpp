@@ -1,0 +1,182 @@
+// The verification of each kind of item, templated on the interval scalar I. Included by
+// verify_interval.cpp (I = Interval) and verify_mpfr.cpp (I = MpfrInterval).
+#pragma once
+
+#include <omp.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "catena/interval/mpfr_interval.hpp"
+#include "catena/verify/mpfr_support.hpp"
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/newton.hpp"
+#include "catena/verify/box_test.hpp"
+#include "catena/verify/families.hpp"
+#include "catena/verify/verify.hpp"
+
+namespace catena::verify::detail {
+
+struct Context {
+  const workspace::Report* report = nullptr;
+  CdprModel model;
+  double z = 0.0;
+  std::vector<Limit> constraints;  // every constraint of the slice
+  VerifyOptions opt;
+  RootTestMethod method = RootTestMethod::Krawczyk;
+  int mpfr_bits = 0;  // 0: double intervals
+
+  // The model's Limit of a report's constraint; nullopt for "singular" or unknown cables.
+  std::optional<Limit> limit_of(const workspace::Leading& l) const {
+    if (l.cable < 1 || l.cable > kCables) return std::nullopt;
+    for (const Limit& c : constraints) {
+      if (c.cable != l.cable - 1) continue;
+      const bool tension = c.kind == LimitKind::tension_a || c.kind == LimitKind::tension_b;
+      if ((l.kind == "tension" && tension) || (l.kind == "length" && c.kind == LimitKind::length) ||
+          (l.kind == "altitude" && c.kind == LimitKind::altitude))
+        return c;
+    }
+    return std::nullopt;
+  }
+  double tol(double v) const { return opt.tolerance * std::fabs(v) + opt.absolute; }
+};
+
+// Double bounds of both scalars, rounded outward.
+inline double lo_of(const Interval& x) { return x.lo(); }
+inline double hi_of(const Interval& x) { return x.hi(); }
+inline double lo_of(const MpfrInterval& x) { return x.lo_down(); }
+inline double hi_of(const MpfrInterval& x) { return x.hi_up(); }
+
+inline ItemResult make_item(const char* kind, int arc, int index) {
+  ItemResult it;
+  it.kind = kind;
+  it.arc = arc;
+  it.index = index;
+  return it;
+}
+
+inline bool same_limit(const Limit& a, const Limit& b) { return a.kind == b.kind && a.cable == b.cable; }
+// limit_residual < 0 inside for tension and length, > 0 for altitude.
+inline double inside_sign(const Limit& l) { return l.kind == LimitKind::altitude ? 1.0 : -1.0; }
+inline std::string name_of(const Limit& l) {
+  const std::string j = std::to_string(l.cable + 1);
+  switch (l.kind) {
+    case LimitKind::tension_b: return "H_" + j + " < T^2";
+    case LimitKind::tension_a: return "T_A" + j + "^2 < T^2";
+    case LimitKind::length: return "L0_" + j + " < L_max";
+    case LimitKind::altitude: return "lowest point of cable " + j + " > h";
+  }
+  return "?";
+}
+
+// "" when every side condition holds strictly over the box q (18 intervals); else the reason.
+// `skip` are the item's leading constraints; `monotone`, when set, may prove one failing
+// constraint instead (the arc piece at an end-point).
+template <class I>
+std::string side_conditions(const Context& ctx, const I* q, const std::vector<Limit>& skip,
+                            const std::function<bool(const Limit&)>& monotone = {}) {
+  for (int i = 0; i < kCables; ++i) {
+    const I& Fx = q[3 * i];
+    if (!(lo_of(Fx) > 0.0))
+      return hi_of(Fx) <= 0.0
+                 ? "side condition violated: Fx_" + std::to_string(i + 1) + " <= 0"
+                 : "side condition undecided: Fx_" + std::to_string(i + 1) + " > 0";
+  }
+  for (const Limit& c : ctx.constraints) {
+    bool skipped = false;
+    for (const Limit& s : skip) skipped = skipped || same_limit(s, c);
+    if (skipped) continue;
+    const I r = ctx.model.limit_residual(c, q) * I(inside_sign(c));  // > 0 inside
+    if (lo_of(r) > 0.0) continue;
+    if (monotone && monotone(c)) continue;
+    return (hi_of(r) < 0.0 ? "side condition violated: " : "side condition undecided: ") + name_of(c);
+  }
+  return "";
+}
+
+
+// The tangent's larger component: true when it is x (then x is the coordinate to fix).
+template <class Fam>
+bool tangent_along_x(const Fam& fam, const std::array<double, Fam::N>& w) {
+  constexpr int N = Fam::N, M = Fam::M;
+  Eigen::Matrix<double, M, 1> f;
+  Eigen::Matrix<double, M, N> J;
+  evaluate_with_jacobian(fam, w, f, J);
+  Eigen::Matrix<double, M, M> A;  // columns without y
+  for (int k = 0, j = 0; k < N; ++k)
+    if (k != Fam::Y) A.col(j++) = J.col(k);
+  const Eigen::Matrix<double, M, 1> t = Eigen::PartialPivLU<Eigen::Matrix<double, M, M>>(A).solve(-J.col(Fam::Y));
+  const double dxdy = t(Fam::X);  // X is the last but one column of A: index Fam::X
+  return !std::isfinite(dxdy) || std::fabs(dxdy) > 1.0;
+}
+
+// A point item's result in the family's full layout, with the enclosure of its solution.
+template <class I, int NU>
+struct PointBox {
+  bool certified = false;
+  std::string reason;
+  Box<I, NU> box{};
+  double radius = 0.0, radius_q = 0.0;
+};
+
+template <int N>
+std::array<double, N> radii(const Context& ctx, const std::array<double, N>& c) {
+  std::array<double, N> R;
+  for (int k = 0; k < N; ++k) R[k] = ctx.tol(c[k]);
+  return R;
+}
+
+inline std::string reason_of(Outcome o) {
+  switch (o) {
+    case Outcome::singular: return std::string("singular: ") + to_string(o);
+    case Outcome::no_solution:
+      return "no unique solution: no solution within the tolerance box of the reported values";
+    default: return std::string("no unique solution: ") + to_string(o);
+  }
+}
+
+// Certify the square system `sys` whose unknowns are the family layout with index P removed
+// (P < 0: nothing removed), at reported values w (family layout).
+template <class I, int NU, class Sys>
+PointBox<I, NU> certify_point(const Context& ctx, const Sys& sys, const std::array<double, NU>& w, int P,
+                              int q_count) {
+  PointBox<I, NU> out;
+  std::array<double, Sys::N> c;
+  for (int k = 0, j = 0; k < NU; ++k)
+    if (k != P) c[j++] = w[k];
+  const auto pr = point_test<I>(sys, c, radii<Sys::N>(ctx, c), ctx.method);
+  if (pr.outcome != Outcome::certified) {
+    out.reason = reason_of(pr.outcome);
+    return out;
+  }
+  for (int k = 0, j = 0; k < NU; ++k) {
+    if (k == P) {
+      out.box[k] = I(w[k]);
+      continue;
+    }
+    out.box[k] = pr.enclosure[j];
+    const double r = pr.radius[j];
+    if (k >= NU - 2)
+      out.radius = std::max(out.radius, r);
+    else if (k < q_count)
+      out.radius_q = std::max(out.radius_q, r / std::max(1.0, std::fabs(w[k])));
+    ++j;
+  }
+  out.certified = true;
+  return out;
+}
+
+template <std::size_t NU>
+bool finite_all(const std::array<double, NU>& w) {
+  for (double v : w)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+}  // namespace catena::verify::detail

@@ -1,0 +1,582 @@
+// The verifier's passes over a report, templated on the interval scalar: point items in
+// parallel, then arc pieces in parallel (they need the vertex boxes), then arcs.
+#pragma once
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+
+#include "items.hpp"
+
+namespace catena::verify::detail {
+
+template <class I>
+struct Runner {
+  using ArcBox = Box<I, ArcFamily::N>;
+  using SingBox = Box<I, SingularFamily::N>;
+
+  const Context& ctx;
+  const workspace::Report& rep;
+  explicit Runner(const Context& c) : ctx(c), rep(*c.report) {}
+
+  // Per arc vertex: the certified box in the arc family's layout.
+  struct VertexState {
+    bool certified = false;
+    double radius = 0.0;  // |true - reported| in x, y
+    std::vector<I> box;  // family layout (20 or 38)
+    std::vector<double> w;
+  };
+  std::vector<std::vector<VertexState>> vstate;
+
+  struct ArcInfo {
+    bool singular = false;
+    std::optional<Limit> limit;
+    ArcFamily arc;
+    SingularFamily sing;
+    std::string bad;  // why the arc cannot be verified at all
+  };
+  std::vector<ArcInfo> arcs;
+
+  void scope() const {
+    if (ctx.mpfr_bits > 0) MpfrInterval::set_default_precision(ctx.mpfr_bits);
+  }
+
+  ArcInfo arc_info(const workspace::Arc& a) const {
+    ArcInfo info;
+    info.arc.model = info.sing.model = &ctx.model;
+    info.arc.z = info.sing.z = ctx.z;
+    if (a.leading.size() != 1) {
+      info.bad = "arc has " + std::to_string(a.leading.size()) + " leading constraints (6 cables: one)";
+      return info;
+    }
+    if (a.leading[0].kind == "singular") {
+      info.singular = true;
+      // One normalisation c = v / |v|^2 for the whole curve, from its middle vertex.
+      const workspace::Vertex& v = a.vertices.empty() ? workspace::Vertex{} : a.vertices[a.vertices.size() / 2];
+      if (v.q.size() != std::size_t(2 * kQ)) {
+        info.bad = "singular curve vertices need q and the kernel vector v (36 numbers)";
+        return info;
+      }
+      double s = 0.0;
+      for (int k = 0; k < kQ; ++k) s += v.q[kQ + k] * v.q[kQ + k];
+      if (!(s > 0.0)) {
+        info.bad = "kernel vector v is zero";
+        return info;
+      }
+      for (int k = 0; k < kQ; ++k) info.sing.c[k] = v.q[kQ + k] / s;
+      return info;
+    }
+    info.limit = ctx.limit_of(a.leading[0]);
+    if (!info.limit) info.bad = "leading constraint " + a.leading[0].kind + " " + std::to_string(a.leading[0].cable) +
+                                " is not a constraint of this slice";
+    else info.arc.limit = *info.limit;
+    return info;
+  }
+
+  // The end-point that an arc's end vertex is, if any.
+  const workspace::EndPoint* end_point_at(const workspace::Arc& a, std::size_t k) const {
+    if (k != 0 && k + 1 != a.vertices.size()) return nullptr;
+    const workspace::Vertex& v = a.vertices[k];
+    for (const workspace::EndPoint& e : rep.end_points)
+      if (std::hypot(e.x - v.x, e.y - v.y) <= 1e-9 * (1.0 + std::fabs(v.x) + std::fabs(v.y)) && e.leading.size() == 2 &&
+          ((e.leading[0].kind == a.leading[0].kind && e.leading[0].cable == a.leading[0].cable) ||
+           (e.leading[1].kind == a.leading[0].kind && e.leading[1].cable == a.leading[0].cable)))
+        return &e;
+    return nullptr;
+  }
+
+  // The other leading constraint of an end-point relative to an arc's.
+  std::optional<Limit> other_limit(const workspace::EndPoint& e, const Limit& mine) const {
+    for (const auto& l : e.leading) {
+      const auto lim = ctx.limit_of(l);
+      if (lim && !same_limit(*lim, mine)) return lim;
+    }
+    return std::nullopt;
+  }
+
+  // ---- point items ------------------------------------------------------------------------
+  ItemResult vertex(std::size_t ai, std::size_t k) {
+    const workspace::Arc& a = rep.arcs[ai];
+    const workspace::Vertex& v = a.vertices[k];
+    const ArcInfo& info = arcs[ai];
+    ItemResult it = make_item("vertex", a.id, int(k));
+    it.x = v.x;
+    it.y = v.y;
+    VertexState& st = vstate[ai][k];
+    if (!info.bad.empty()) {
+      it.reason = "no unique solution: " + info.bad;
+      return it;
+    }
+    if (info.singular) {
+      std::array<double, SingularFamily::N> w;
+      if (v.q.size() != std::size_t(2 * kQ)) {
+        it.reason = "no unique solution: vertex lacks the kernel vector";
+        return it;
+      }
+      std::copy(v.q.begin(), v.q.end(), w.begin());
+      w[SingularFamily::X] = v.x;
+      w[SingularFamily::Y] = v.y;
+      if (!finite_all(w)) {
+        it.reason = "no unique solution: non-finite reported value";
+        return it;
+      }
+      const bool fix_x = tangent_along_x(info.sing, w);
+      Eigen::Vector3d C(v.x, v.y, ctx.z);
+      const SingularSystem<kCables> sys(ctx.model, C, fix_x ? 1 : 0, info.sing.c);
+      const auto pb = certify_point<I, SingularFamily::N>(ctx, sys, w, fix_x ? SingularFamily::X : SingularFamily::Y, kQ);
+      finish_point(it, pb, {}, st, w);
+      return it;
+    }
+    std::array<double, ArcFamily::N> w;
+    if (v.q.size() < std::size_t(kQ)) {
+      it.reason = "no unique solution: vertex has fewer than 18 IK unknowns";
+      return it;
+    }
+    std::copy(v.q.begin(), v.q.begin() + kQ, w.begin());
+    w[ArcFamily::X] = v.x;
+    w[ArcFamily::Y] = v.y;
+    if (!finite_all(w)) {
+      it.reason = "no unique solution: non-finite reported value";
+      return it;
+    }
+    if (const workspace::EndPoint* e = end_point_at(a, k)) {
+      const auto other = other_limit(*e, *info.limit);
+      if (other) {
+        const BorderSystem<kCables, 2> sys(ctx.model, {*info.limit, *other}, Eigen::Vector3d(0, 0, ctx.z));
+        const auto pb = certify_point<I, ArcFamily::N>(ctx, sys, w, -1, kQ);
+        finish_point(it, pb, {*info.limit, *other}, st, w);
+        return it;
+      }
+    }
+    const bool fix_x = tangent_along_x(info.arc, w);
+    const BorderSystem<kCables, 1> sys(ctx.model, {*info.limit}, Eigen::Vector3d(v.x, v.y, ctx.z), fix_x ? 1 : 0);
+    const auto pb = certify_point<I, ArcFamily::N>(ctx, sys, w, fix_x ? ArcFamily::X : ArcFamily::Y, kQ);
+    finish_point(it, pb, {*info.limit}, st, w);
+    return it;
+  }
+
+  template <int NU, std::size_t NW>
+  void finish_point(ItemResult& it, const PointBox<I, NU>& pb, const std::vector<Limit>& skip, VertexState& st,
+                    const std::array<double, NW>& w) {
+    it.radius = pb.radius;
+    it.radius_q = pb.radius_q;
+    if (!pb.certified) {
+      it.reason = pb.reason;
+      return;
+    }
+    const std::string side = side_conditions<I>(ctx, pb.box.data(), skip);
+    if (!side.empty()) {
+      it.reason = side;
+      return;
+    }
+    it.certified = true;
+    st.certified = true;
+    st.radius = pb.radius;
+    st.box.assign(pb.box.begin(), pb.box.end());
+    st.w.assign(w.begin(), w.end());
+  }
+
+  ItemResult end_point(const workspace::EndPoint& e) {
+    ItemResult it = make_item("end_point", -1, e.id);
+    it.x = e.x;
+    it.y = e.y;
+    std::vector<Limit> lim;
+    for (const auto& l : e.leading)
+      if (auto L = ctx.limit_of(l)) lim.push_back(*L);
+    if (lim.size() != 2 || same_limit(lim[0], lim[1])) {
+      it.reason = "no unique solution: an end-point needs two different constraints of this slice";
+      return it;
+    }
+    if (e.q.size() < std::size_t(kQ)) {
+      it.reason = "no unique solution: fewer than 18 IK unknowns";
+      return it;
+    }
+    std::array<double, ArcFamily::N> w;
+    std::copy(e.q.begin(), e.q.begin() + kQ, w.begin());
+    w[ArcFamily::X] = e.x;
+    w[ArcFamily::Y] = e.y;
+    if (!finite_all(w)) {
+      it.reason = "no unique solution: non-finite reported value";
+      return it;
+    }
+    const BorderSystem<kCables, 2> sys(ctx.model, {lim[0], lim[1]}, Eigen::Vector3d(0, 0, ctx.z));
+    const auto pb = certify_point<I, ArcFamily::N>(ctx, sys, w, -1, kQ);
+    VertexState st;
+    finish_point(it, pb, lim, st, w);
+    return it;
+  }
+
+  ItemResult crossing(const workspace::Crossing& c) {
+    ItemResult it = make_item("crossing", -1, c.id);
+    it.x = c.x;
+    it.y = c.y;
+    const workspace::Arc* A[2] = {nullptr, nullptr};
+    for (int s = 0; s < 2 && s < int(c.arcs.size()); ++s)
+      for (const auto& a : rep.arcs)
+        if (a.id == c.arcs[s]) A[s] = &a;
+    if (!A[0] || !A[1] || A[0]->leading.size() != 1 || A[1]->leading.size() != 1) {
+      it.reason = "no unique solution: the crossing's arcs are missing";
+      return it;
+    }
+    const auto la = ctx.limit_of(A[0]->leading[0]), lb = ctx.limit_of(A[1]->leading[0]);
+    if (!la || !lb) {
+      it.reason = "no unique solution: an arc of the crossing has no constraint of this slice";
+      return it;
+    }
+    if (c.q.size() != 2 || c.q[0].size() < std::size_t(kQ) || c.q[1].size() < std::size_t(kQ)) {
+      it.reason = "no unique solution: the crossing needs the IK solution of both arcs";
+      return it;
+    }
+    std::array<double, CrossingSystem::N> w;
+    std::copy(c.q[0].begin(), c.q[0].begin() + kQ, w.begin());
+    std::copy(c.q[1].begin(), c.q[1].begin() + kQ, w.begin() + kQ);
+    w[CrossingSystem::X] = c.x;
+    w[CrossingSystem::Y] = c.y;
+    if (!finite_all(w)) {
+      it.reason = "no unique solution: non-finite reported value";
+      return it;
+    }
+    const CrossingSystem sys{&ctx.model, *la, *lb, ctx.z};
+    const auto pb = certify_point<I, CrossingSystem::N>(ctx, sys, w, -1, 2 * kQ);
+    it.radius = pb.radius;
+    it.radius_q = pb.radius_q;
+    if (!pb.certified) {
+      it.reason = pb.reason;
+      return it;
+    }
+    for (int s = 0; s < 2; ++s) {
+      const std::string side = side_conditions<I>(ctx, pb.box.data() + s * kQ, {s == 0 ? *la : *lb});
+      if (!side.empty()) {
+        it.reason = side + " (solution of arc " + std::to_string(c.arcs[s]) + ")";
+        return it;
+      }
+    }
+    bool apart = false;
+    for (int k = 0; k < kQ; ++k) apart = apart || intersect(pb.box[k], pb.box[kQ + k]).is_empty();
+    if (!apart) {
+      it.reason = "no unique solution: the two IK solutions are not proven distinct (an end-point?)";
+      return it;
+    }
+    it.certified = true;
+    return it;
+  }
+
+  ItemResult singular_point(const workspace::SingularPoint& p) {
+    ItemResult it = make_item("singular_point", -1, p.id);
+    it.x = p.x;
+    it.y = p.y;
+    if (!p.on_curve || p.q.size() != std::size_t(2 * kQ)) {
+      it.reason = "singular: the report gives no point of the singular curve (not solved on IK + J v = 0)";
+      return it;
+    }
+    SingularFamily fam;
+    fam.model = &ctx.model;
+    fam.z = ctx.z;
+    double s = 0.0;
+    for (int k = 0; k < kQ; ++k) s += p.q[kQ + k] * p.q[kQ + k];
+    if (!(s > 0.0)) {
+      it.reason = "singular: the kernel vector is zero";
+      return it;
+    }
+    for (int k = 0; k < kQ; ++k) fam.c[k] = p.q[kQ + k] / s;
+    std::array<double, SingularFamily::N> w;
+    std::copy(p.q.begin(), p.q.end(), w.begin());
+    w[SingularFamily::X] = p.x;
+    w[SingularFamily::Y] = p.y;
+    if (!finite_all(w)) {
+      it.reason = "no unique solution: non-finite reported value";
+      return it;
+    }
+    const bool fix_x = tangent_along_x(fam, w);
+    const SingularSystem<kCables> sys(ctx.model, Eigen::Vector3d(p.x, p.y, ctx.z), fix_x ? 1 : 0, fam.c);
+    const auto pb = certify_point<I, SingularFamily::N>(ctx, sys, w, fix_x ? SingularFamily::X : SingularFamily::Y, kQ);
+    VertexState st;
+    finish_point(it, pb, {}, st, w);
+    return it;
+  }
+
+  // ---- arc pieces -----------------------------------------------------------------------
+  template <class Fam>
+  std::optional<std::array<double, Fam::N>> solve_at(const Fam& fam, int P, double s, std::array<double, Fam::N> w) {
+    const FixedParameter<Fam> sys{&fam, P, s};
+    std::array<double, Fam::M> u = drop<Fam::N>(w, P);
+    NewtonOptions no;
+    no.max_iterations = 20;
+    no.damped = true;
+    const NewtonResult nr = newton(sys, u, no);
+    if (!nr.converged) return std::nullopt;
+    return sys.full(u);
+  }
+
+  template <class Fam>
+  bool tubes(const Fam& fam, int P, const std::array<double, Fam::N>& w0, const std::array<double, Fam::N>& w1,
+             int depth, std::vector<Tube<I, Fam::N>>& out) {
+    auto t = tube_test<I>(fam, P, w0, w1);
+    if (t.outcome == Outcome::certified) {
+      out.push_back(std::move(t));
+      return true;
+    }
+    if (depth >= ctx.opt.max_bisections) return false;
+    const double sm = 0.5 * (w0[P] + w1[P]);
+    std::array<double, Fam::N> guess;
+    for (int k = 0; k < Fam::N; ++k) guess[k] = 0.5 * (w0[k] + w1[k]);
+    const auto wm = solve_at(fam, P, sm, guess);
+    if (!wm) return false;
+    return tubes(fam, P, w0, *wm, depth + 1, out) && tubes(fam, P, *wm, w1, depth + 1, out);
+  }
+
+  template <class Fam>
+  ItemResult piece_of(const Fam& fam, std::size_t ai, std::size_t k, const std::vector<Limit>& leading,
+                      bool singular) {
+    constexpr int NU = Fam::N;
+    const workspace::Arc& a = rep.arcs[ai];
+    ItemResult it = make_item("piece", a.id, int(k));
+    const VertexState& A = vstate[ai][k];
+    const VertexState& B = vstate[ai][k + 1];
+    it.x = 0.5 * (a.vertices[k].x + a.vertices[k + 1].x);
+    it.y = 0.5 * (a.vertices[k].y + a.vertices[k + 1].y);
+    if (!A.certified || !B.certified) {
+      it.reason = "link: vertex " + std::to_string(A.certified ? k + 1 : k) + " of the arc is not certified";
+      return it;
+    }
+    std::array<double, NU> wa, wb;
+    Box<I, NU> ba, bb;
+    for (int j = 0; j < NU; ++j) {
+      wa[j] = A.w[j];
+      wb[j] = B.w[j];
+      ba[j] = A.box[j];
+      bb[j] = B.box[j];
+    }
+    const double vr = std::max(A.radius, B.radius);
+    const double dx = wb[Fam::X] - wa[Fam::X], dy = wb[Fam::Y] - wa[Fam::Y];
+    if (std::fabs(dx) < 1e-14 && std::fabs(dy) < 1e-14) {  // a repeated vertex (closed loops)
+      it.certified = true;
+      it.hausdorff = rounding::add_up(vr, 0.0);
+      return it;
+    }
+    const int P = std::fabs(dx) >= std::fabs(dy) ? Fam::X : Fam::Y;
+    const int Tc = P == Fam::X ? Fam::Y : Fam::X;
+    const bool a_first = wa[P] < wb[P];
+    const std::array<double, NU>& wl = a_first ? wa : wb;
+    const std::array<double, NU>& wh = a_first ? wb : wa;
+    const double delta = 2.0 * std::max(static_cast<double>(rad(ba[P])), static_cast<double>(rad(bb[P]))) +
+                         1e-12 * (1.0 + std::fabs(wl[P]) + std::fabs(wh[P]));
+    const auto w0 = solve_at(fam, P, wl[P] - delta, wl);
+    const auto w1 = solve_at(fam, P, wh[P] + delta, wh);
+    if (!w0 || !w1) {
+      it.reason = "no unique solution: Newton found no curve point at the piece's ends";
+      return it;
+    }
+    std::vector<Tube<I, NU>> ts;
+    if (!tubes(fam, P, *w0, *w1, 0, ts)) {
+      it.reason = "no unique solution: no tube encloses the piece after " + std::to_string(ctx.opt.max_bisections) +
+                  " bisections";
+      return it;
+    }
+    // Side conditions over each tube; at an end that is an end-point, its other constraint is
+    // proven below its bound by monotonicity (zero at the end-point, strictly monotone). A tube
+    // where they stay undecided is split, up to 32 extra tubes.
+    const workspace::EndPoint* el = end_point_at(a, a_first ? k : k + 1);
+    const workspace::EndPoint* eh = end_point_at(a, a_first ? k + 1 : k);
+    const std::optional<Limit> lim_l = el && !singular ? other_limit(*el, leading[0]) : std::nullopt;
+    const std::optional<Limit> lim_h = eh && !singular ? other_limit(*eh, leading[0]) : std::nullopt;
+    int splits = 0;
+    for (std::size_t i = 0; i < ts.size();) {
+      const Tube<I, NU>& t = ts[i];
+      auto monotone = [&](const Limit& c) {
+        const bool at_l = i == 0 && lim_l && same_limit(*lim_l, c);
+        const bool at_h = i + 1 == ts.size() && lim_h && same_limit(*lim_h, c);
+        if (!at_l && !at_h) return false;
+        using D1 = Dual<I, 1>;
+        std::array<D1, kQ> qd;
+        for (int j = 0; j < kQ; ++j) {
+          qd[j] = D1(t.hull[j]);
+          qd[j].v[0] = t.derivative[j];
+        }
+        const I d = ctx.model.limit_residual(c, qd.data()).v[0] * I(inside_sign(c));  // d margin / d s
+        // margin = 0 at the end-point, > 0 inside: decreasing towards the high end, increasing
+        // away from the low end.
+        return at_h ? hi_of(d) < 0.0 : lo_of(d) > 0.0;
+      };
+      const std::string side = side_conditions<I>(ctx, t.hull.data(), leading, monotone);
+      if (side.empty()) {
+        ++i;
+        continue;
+      }
+      std::vector<Tube<I, NU>> halves;
+      const bool undecided = side.find("undecided") != std::string::npos;
+      if (undecided && splits < 32) {
+        std::array<double, NU> w0 = t.w0, w1 = t.w0;
+        for (int j = 0; j < NU; ++j) w1[j] = t.w0[j] + t.g[j] * (t.s1 - t.s0);
+        w1[P] = t.s1;
+        // The tube's own end points are curve points up to rounding: re-solve them.
+        const auto a0 = solve_at(fam, P, t.s0, w0), a1 = solve_at(fam, P, t.s1, w1);
+        if (a0 && a1) {
+          std::array<double, NU> mid;
+          for (int j = 0; j < NU; ++j) mid[j] = 0.5 * ((*a0)[j] + (*a1)[j]);
+          const auto am = solve_at(fam, P, 0.5 * (t.s0 + t.s1), mid);
+          if (am) {
+            auto h0 = tube_test<I>(fam, P, *a0, *am), h1 = tube_test<I>(fam, P, *am, *a1);
+            if (h0.outcome == Outcome::certified && h1.outcome == Outcome::certified) {
+              halves.push_back(std::move(h0));
+              halves.push_back(std::move(h1));
+            }
+          }
+        }
+      }
+      if (halves.empty()) {
+        it.reason = side + " (tube " + std::to_string(i) + " of " + std::to_string(ts.size()) + ")";
+        return it;
+      }
+      ++splits;
+      ts[i] = std::move(halves[0]);
+      ts.insert(ts.begin() + long(i) + 1, std::move(halves[1]));
+    }
+    it.boxes = int(ts.size());
+    // Links: consecutive tubes share their end; both vertices lie in the first / last tube.
+    for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+      const double s = ts[i].s1;
+      if (!ts[i + 1].holds(ts[i].at(s)) && !ts[i].holds(ts[i + 1].at(s))) {
+        it.reason = "link: consecutive tubes of the piece do not overlap";
+        return it;
+      }
+    }
+    const Box<I, NU>& bl = a_first ? ba : bb;
+    const Box<I, NU>& bh = a_first ? bb : ba;
+    if (!ts.front().holds(bl) || !ts.back().holds(bh)) {
+      it.reason = "link: a vertex's box does not lie in the piece's tube (change of branch?)";
+      return it;
+    }
+    // Hausdorff: the segment and the curve are graphs over the parameter on [s_a, s_b]; their
+    // distance is at most the largest |t(s) - chord(s)|, linear in s but for the tube's radius.
+    const double sa = wa[P], sb = wb[P];
+    const I ta(wa[Tc]), tb(wb[Tc]);
+    const I slope = (tb - ta) / (I(sb) - I(sa));
+    double h = 0.0;
+    const double lo = std::min(sa, sb), hi = std::max(sa, sb);
+    for (const auto& t : ts) {
+      const double s0 = std::max(t.s0, lo), s1 = std::min(t.s1, hi);
+      if (s0 > s1) continue;
+      for (double s : {s0, s1}) {
+        const I chord = ta + slope * (I(s) - I(sa));
+        const I dev = t.centre(I(s))[Tc] - chord;
+        h = std::max(h, rounding::add_up(static_cast<double>(mag(dev)), t.b[Tc]));
+      }
+    }
+    it.hausdorff = rounding::add_up(h, vr);
+    it.radius = vr;
+    if (ctx.opt.max_hausdorff > 0.0 && !(it.hausdorff <= ctx.opt.max_hausdorff)) {
+      it.reason = "hausdorff: bound " + std::to_string(it.hausdorff) + " m exceeds the limit";
+      return it;
+    }
+    it.certified = true;
+    return it;
+  }
+
+  ItemResult piece(std::size_t ai, std::size_t k) {
+    const ArcInfo& info = arcs[ai];
+    if (info.singular) return piece_of(info.sing, ai, k, {}, true);
+    return piece_of(info.arc, ai, k, {*info.limit}, false);
+  }
+
+  // ---- the passes -----------------------------------------------------------------------
+  template <class F>
+  void parallel(std::size_t count, const F& f, const char* stage) {
+    std::atomic<std::size_t> done{0};
+    const int threads = std::max(1, ctx.opt.threads);
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+    for (long i = 0; i < long(count); ++i) {
+      scope();
+      f(std::size_t(i));
+      const std::size_t d = ++done;
+      if (ctx.opt.progress && omp_get_thread_num() == 0 && (d % 500 == 0 || d == count))
+        ctx.opt.progress(stage, std::to_string(d) + "/" + std::to_string(count));
+    }
+    if (ctx.opt.progress) ctx.opt.progress(stage, std::to_string(count) + "/" + std::to_string(count));
+  }
+
+  static ItemResult guarded(const std::function<ItemResult()>& f, ItemResult fallback) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      fallback.reason = std::string("no unique solution: error: ") + e.what();
+      return fallback;
+    }
+  }
+
+  void run(std::vector<ItemResult>& out) {
+    arcs.clear();
+    vstate.assign(rep.arcs.size(), {});
+    for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
+      arcs.push_back(arc_info(rep.arcs[a]));
+      vstate[a].resize(rep.arcs[a].vertices.size());
+    }
+    // Pass 1: vertices, end-points, crossings, singular points.
+    struct Job {
+      int kind;  // 0 vertex, 1 end-point, 2 crossing, 3 singular point
+      std::size_t a, k;
+    };
+    std::vector<Job> jobs;
+    for (std::size_t a = 0; a < rep.arcs.size(); ++a)
+      for (std::size_t k = 0; k < rep.arcs[a].vertices.size(); ++k) jobs.push_back({0, a, k});
+    for (std::size_t e = 0; e < rep.end_points.size(); ++e) jobs.push_back({1, e, 0});
+    for (std::size_t c = 0; c < rep.crossings.size(); ++c) jobs.push_back({2, c, 0});
+    for (std::size_t s = 0; s < rep.singular_points.size(); ++s) jobs.push_back({3, s, 0});
+    std::vector<ItemResult> point(jobs.size());
+    parallel(jobs.size(), [&](std::size_t i) {
+      const Job& j = jobs[i];
+      switch (j.kind) {
+        case 0: point[i] = guarded([&] { return vertex(j.a, j.k); }, make_item("vertex", rep.arcs[j.a].id, int(j.k))); break;
+        case 1: point[i] = guarded([&] { return end_point(rep.end_points[j.a]); }, make_item("end_point", -1, rep.end_points[j.a].id)); break;
+        case 2: point[i] = guarded([&] { return crossing(rep.crossings[j.a]); }, make_item("crossing", -1, rep.crossings[j.a].id)); break;
+        default: point[i] = guarded([&] { return singular_point(rep.singular_points[j.a]); }, make_item("singular_point", -1, rep.singular_points[j.a].id));
+      }
+    }, "verify points");
+    // Pass 2: pieces.
+    std::vector<std::pair<std::size_t, std::size_t>> pj;
+    if (ctx.opt.pieces)
+      for (std::size_t a = 0; a < rep.arcs.size(); ++a)
+        for (std::size_t k = 0; k + 1 < rep.arcs[a].vertices.size(); ++k) pj.push_back({a, k});
+    std::vector<ItemResult> pieces(pj.size());
+    parallel(pj.size(), [&](std::size_t i) {
+      pieces[i] = guarded([&] { return piece(pj[i].first, pj[i].second); }, make_item("piece", rep.arcs[pj[i].first].id, int(pj[i].second)));
+    }, "verify pieces");
+    // Pass 3: in report order, each arc's vertices, pieces and the arc itself.
+    std::size_t vi = 0, pi = 0;
+    for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
+      ItemResult arc = make_item("arc", rep.arcs[a].id, rep.arcs[a].id);
+      arc.certified = true;
+      std::string why;
+      int bad_v = 0, bad_p = 0;
+      for (std::size_t k = 0; k < rep.arcs[a].vertices.size(); ++k, ++vi) {
+        const ItemResult& r = point[vi];
+        arc.radius = std::max(arc.radius, r.radius);
+        arc.radius_q = std::max(arc.radius_q, r.radius_q);
+        if (!r.certified) ++bad_v;
+        out.push_back(r);
+      }
+      if (ctx.opt.pieces)
+        for (std::size_t k = 0; k + 1 < rep.arcs[a].vertices.size(); ++k, ++pi) {
+          const ItemResult& r = pieces[pi];
+          arc.hausdorff = std::max(arc.hausdorff, r.hausdorff);
+          arc.boxes += r.boxes;
+          if (!r.certified) ++bad_p;
+          out.push_back(r);
+        }
+      if (!arcs[a].bad.empty()) arc.reason = "no unique solution: " + arcs[a].bad;
+      else if (bad_v || bad_p)
+        arc.reason = std::to_string(bad_v) + " vertices and " + std::to_string(bad_p) + " pieces not certified";
+      else if (rep.arcs[a].vertices.empty()) arc.reason = "no unique solution: the arc has no vertex";
+      else if (!ctx.opt.pieces) arc.reason = "no unique solution: pieces not verified (--no-pieces)";
+      arc.certified = arc.reason.empty();
+      if (!rep.arcs[a].vertices.empty()) {
+        arc.x = rep.arcs[a].vertices.front().x;
+        arc.y = rep.arcs[a].vertices.front().y;
+      }
+      out.push_back(arc);
+    }
+    for (; vi < point.size(); ++vi) out.push_back(point[vi]);
+  }
+};
+
+}  // namespace catena::verify::detail

@@ -1,0 +1,136 @@
+#include "catena/verify/verify.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "items.hpp"
+
+namespace catena::verify {
+
+namespace fs = std::filesystem;
+
+Robot robot_for_report(const workspace::Report& report, const VerifyOptions& options) {
+  if (options.robot) return *options.robot;
+  fs::path file = options.robot_file;
+  if (file.empty()) {
+    std::string name = report.robot;
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    file = fs::path(CATENA_ROBOTS_DIR) / (name + ".json");
+    if (!fs::exists(file))
+      throw InputError("the report's robot '" + report.robot + "' has no shipped robot file (" + file.string() +
+                       "); give it with --robot");
+  }
+  if (!fs::exists(file)) throw InputError("robot file " + file.string() + " does not exist");
+  try {
+    return load_robot(file);
+  } catch (const RobotFileError& e) {
+    throw InputError(e.what());
+  }
+}
+
+CdprModel model_for_report(const workspace::Report& report, const Robot& robot_in) {
+  if (report.cables != kCables || robot_in.n() != kCables)
+    throw InputError("verify handles 6-cable reports; the report has " + std::to_string(report.cables) +
+                     " cables and the robot " + std::to_string(robot_in.n()));
+  if (report.anchors.size() != std::size_t(robot_in.n()))
+    throw InputError("the report's anchors do not match the robot file (count)");
+  for (int i = 0; i < robot_in.n(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!(std::fabs(report.anchors[i][k] - robot_in.A[i](k)) <= 1e-9 * (1.0 + std::fabs(robot_in.A[i](k)))))
+        throw InputError("the report's anchor A_" + std::to_string(i + 1) + " differs from the robot file " +
+                         robot_in.file.string());
+  const workspace::Slice& s = report.slice;
+  if (!(std::isfinite(s.z) && std::isfinite(s.T) && s.T > 0.0)) throw InputError("report: slice z or T is not a finite positive number");
+  if (s.model != "sagging" && s.model != "ideal") throw InputError("report: slice.model must be sagging or ideal");
+  if (s.tension != "A" && s.tension != "B") throw InputError("report: slice.tension must be A or B");
+  Robot robot = robot_in;
+  if (s.model == "ideal")
+    for (Cable& c : robot.cables) c.ideal = true;
+  CdprModel m(robot, Eigen::Vector3d::Zero());
+  // The report's orientation, as the tracer used it.
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = s.orientation[3 * r + c];
+  if (!R.allFinite() || (R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9)
+    throw InputError("report: slice.orientation is not a rotation matrix");
+  m.R = R;
+  for (int i = 0; i < m.n(); ++i) m.r[i] = R * m.b[i];
+  m.m_ext = (R * m.com).cross(m.f_ext);
+  return m;
+}
+
+VerificationResult verify_report(const workspace::Report& report, const VerifyOptions& options) {
+  if (options.precision != 53 && (options.precision < 53 || options.precision > 4096))
+    throw InputError("unknown precision " + std::to_string(options.precision) + " (53, or MPFR bits from 54 to 4096, e.g. 113, 256)");
+  if (!(options.tolerance > 0.0) || !(options.absolute >= 0.0)) throw InputError("the tolerance must be positive");
+  const Robot robot = robot_for_report(report, options);
+  detail::Context ctx;
+  ctx.report = &report;
+  ctx.model = model_for_report(report, robot);
+  ctx.z = report.slice.z;
+  ctx.opt = options;
+  ctx.method = options.hansen_sengupta ? RootTestMethod::HansenSengupta : RootTestMethod::Krawczyk;
+  ctx.mpfr_bits = options.precision == 53 ? 0 : options.precision;
+  const workspace::Slice& s = report.slice;
+  for (int j = 0; j < kCables; ++j)
+    ctx.constraints.push_back({s.tension == "A" ? LimitKind::tension_a : LimitKind::tension_b, j, s.T});
+  if (s.L_max > 0.0)
+    for (int j = 0; j < kCables; ++j) ctx.constraints.push_back({LimitKind::length, j, s.L_max});
+  if (s.has_h)
+    for (int j = 0; j < kCables; ++j) ctx.constraints.push_back({LimitKind::altitude, j, s.h});
+
+  VerificationResult res;
+  res.precision = options.precision;
+  res.method = options.hansen_sengupta ? "hansen-sengupta" : "krawczyk";
+  if (ctx.mpfr_bits == 0)
+    detail::run_items(ctx, res.items);
+  else
+    detail::run_items_mpfr(ctx, res.items);
+  for (const ItemResult& it : res.items) {
+    auto& k = res.by_kind[it.kind];
+    if (it.certified) {
+      ++res.certified;
+      ++k.first;
+    } else {
+      ++res.not_certified;
+      ++k.second;
+    }
+    if (it.kind == "arc" && it.certified) res.hausdorff = std::max(res.hausdorff, it.hausdorff);
+  }
+  return res;
+}
+
+nlohmann::json to_json(const VerificationResult& r) {
+  using nlohmann::json;
+  json by = json::object();
+  for (const auto& [kind, n] : r.by_kind) by[kind] = {{"certified", n.first}, {"not_certified", n.second}};
+  json items = json::array();
+  for (const ItemResult& it : r.items) {
+    json j = {{"kind", it.kind},
+              {"arc", it.arc >= 0 ? json(it.arc) : json(nullptr)},
+              {"index", it.index},
+              {"status", it.certified ? "certified" : "not certified"},
+              {"reason", it.reason},
+              {"radius", it.radius},
+              {"radius_q", it.radius_q},
+              {"x", it.x},
+              {"y", it.y}};
+    if (it.kind == "piece" || it.kind == "arc") {
+      j["hausdorff"] = it.hausdorff;
+      j["boxes"] = it.boxes;
+    }
+    items.push_back(std::move(j));
+  }
+  return {{"summary",
+           {{"items", r.items.size()},
+            {"certified", r.certified},
+            {"not_certified", r.not_certified},
+            {"by_kind", by},
+            {"precision", r.precision},
+            {"method", r.method},
+            {"hausdorff", r.hausdorff}}},
+          {"items", items}};
+}
+
+}  // namespace catena::verify

@@ -1,0 +1,8 @@
+// The verifier in outward-rounded double intervals (precision 53).
+#include "run.hpp"
+
+namespace catena::verify::detail {
+
+void run_items(const Context& ctx, std::vector<ItemResult>& out) { Runner<Interval>(ctx).run(out); }
+
+}  // namespace catena::verify::detail

@@ -1,0 +1,8 @@
+// The verifier in MPFR intervals at the chosen precision (each OpenMP worker sets its own).
+#include "run.hpp"
+
+namespace catena::verify::detail {
+
+void run_items_mpfr(const Context& ctx, std::vector<ItemResult>& out) { Runner<MpfrInterval>(ctx).run(out); }
+
+}  // namespace catena::verify::detail
