@@ -4,12 +4,14 @@
 // solution (`--all`, solvers' branch-and-prune) can plug in at ik_solutions().
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "catena/robots/ik.hpp"
+#include "catena/robots/ik_enumeration.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/robot.hpp"
 #include "command.hpp"
@@ -22,6 +24,9 @@ struct IkRequest {
   std::string robot;
   std::string pose;
   bool json = false;
+  bool all = false;      // --all: the certified enumeration of every solution
+  double lmax = 100.0;   // --lmax [m]
+  int threads = 1;       // --threads
 };
 
 // "x,y,z" or "x,y,z,roll,pitch,yaw" (metres, degrees); every number finite.
@@ -30,13 +35,10 @@ std::vector<double> parse_pose(const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
+    // strtod: "nan", "inf" and overflowing literals (1e999 -> inf) parse, and are refused below.
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    std::size_t used = std::size_t(end - item.c_str());
     while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
     if (item.empty() || used != item.size())
       throw InputError("--pose '" + text + "': '" + item + "' is not a number (expected x,y,z[,roll,pitch,yaw])");
@@ -113,6 +115,83 @@ void print_table(const catena::Robot& robot, const std::vector<double>& pose,
   }
 }
 
+// ---- --all: every IK solution, certified ---------------------------------------------------
+nlohmann::json interval_json(const catena::Interval& x) { return {x.lo(), x.hi()}; }
+
+nlohmann::json enumeration_json(const catena::Robot& robot, const std::vector<double>& pose,
+                                const catena::IkEnumeration& e) {
+  nlohmann::json out;
+  out["robot"] = robot.name;
+  out["pose"] = pose;
+  out["solutions"] = nlohmann::json::array();
+  for (const auto& s : e.solutions) {
+    nlohmann::json js;
+    js["certified"] = true;
+    js["width"] = s.width;
+    js["cables"] = nlohmann::json::array();
+    for (int i = 0; i < 6; ++i)
+      js["cables"].push_back({{"Fx", s.q[3 * i]}, {"Fz", s.q[3 * i + 1]}, {"L0", s.q[3 * i + 2]},
+                              {"Fx_box", interval_json(s.box[3 * i])},
+                              {"Fz_box", interval_json(s.box[3 * i + 1])},
+                              {"L0_box", interval_json(s.box[3 * i + 2])}});
+    out["solutions"].push_back(js);
+  }
+  out["undecided"] = nlohmann::json::array();
+  for (const auto& u : e.undecided) {
+    nlohmann::json box = nlohmann::json::array();
+    for (const auto& x : u.box) box.push_back(interval_json(x));
+    out["undecided"].push_back({{"box", box}, {"reason", u.reason}});
+  }
+  out["stats"] = {{"boxes", e.stats.boxes},           {"pieces", e.stats.pieces},
+                  {"candidates", e.stats.candidates}, {"seconds", e.stats.seconds},
+                  {"seconds_curves", e.stats.seconds_curves}, {"truncated", e.stats.truncated}};
+  return out;
+}
+
+void print_enumeration(const catena::Robot& robot, const std::vector<double>& pose,
+                       const catena::IkEnumeration& e, double lmax) {
+  std::printf("%s at (%g, %g, %g) m: %zu certified IK solution(s), %zu undecided box(es), L0 <= %g m\n",
+              robot.name.c_str(), pose[0], pose[1], pose[2], e.solutions.size(), e.undecided.size(), lmax);
+  int k = 0;
+  for (const auto& s : e.solutions) {
+    std::printf("solution %d (certified, box width %.2e)\n", ++k, s.width);
+    std::printf("%5s %12s %12s %12s %12s\n", "cable", "Fx [N]", "Fz [N]", "L0 [m]", "T_B [N]");
+    for (int i = 0; i < 6; ++i)
+      std::printf("%5d %12.4f %12.4f %12.5f %12.4f\n", i + 1, s.q[3 * i], s.q[3 * i + 1], s.q[3 * i + 2],
+                  std::hypot(s.q[3 * i], s.q[3 * i + 1]));
+  }
+  for (const auto& u : e.undecided) {
+    std::printf("undecided (%s):", u.reason.c_str());
+    for (int i = 0; i < 6; ++i) std::printf(" L0_%d [%.6g, %.6g]", i + 1, u.box[3 * i + 2].lo(), u.box[3 * i + 2].hi());
+    std::printf("\n");
+  }
+  std::printf("%ld boxes, %ld curve pieces, %.3f s (curves %.3f s)%s\n", e.stats.boxes, e.stats.pieces,
+              e.stats.seconds, e.stats.seconds_curves, e.stats.truncated ? ", TRUNCATED" : "");
+}
+
+int run_ik_all(const IkRequest& req, const catena::Robot& robot, const std::vector<double>& pose,
+               const catena::CdprModel& model, const Eigen::Vector3d& C) {
+  if (!std::isfinite(req.lmax) || req.lmax <= 0.0)
+    throw InputError("--lmax " + std::to_string(req.lmax) + ": expected a positive finite length [m]");
+  if (req.threads < 1) throw InputError("--threads " + std::to_string(req.threads) + ": expected at least 1");
+  if (model.n() != 6) throw InputError("--all: the certified enumeration needs a 6-cable robot, " + robot.name + " has " + std::to_string(model.n()));
+  catena::IkEnumerationOptions opt;
+  opt.L_max = req.lmax;
+  opt.threads = req.threads;
+  catena::app::progress("ik --all", "enumerating");
+  catena::IkEnumeration e;
+  try {
+    e = catena::enumerate_ik(model, C, robot.tension_limit, opt);
+  } catch (const std::invalid_argument& err) {
+    throw InputError(err.what());
+  }
+  if (req.json)
+    std::cout << enumeration_json(robot, pose, e).dump(2) << "\n";
+  else
+    print_enumeration(robot, pose, e, req.lmax);
+  return 0;
+}
+
 int run_ik(const IkRequest& req) {
   const catena::Robot robot = load(req.robot);
   std::vector<double> pose = parse_pose(req.pose);
@@ -121,6 +200,7 @@ int run_ik(const IkRequest& req) {
   const Eigen::Vector3d rpy = Eigen::Vector3d(pose[3], pose[4], pose[5]) * (M_PI / 180.0);
   const catena::CdprModel model(robot, rpy);
   const Eigen::Vector3d C(pose[0], pose[1], pose[2]);
+  if (req.all) return run_ik_all(req, robot, pose, model, C);
   const auto sols = ik_solutions(model, C);
   if (req.json)
     std::cout << to_json(robot, pose, sols).dump(2) << "\n";
@@ -136,6 +216,9 @@ const bool registered = catena::app::register_command(
        sub.add_option("robot", req->robot, "robot file (or the name of a shipped robot)")->required();
        sub.add_option("--pose", req->pose, "x,y,z[,roll,pitch,yaw] in metres and degrees")->required();
        sub.add_flag("--json", req->json, "one JSON object on stdout");
+       sub.add_flag("--all", req->all, "every IK solution, certified (6 cables)");
+       sub.add_option("--lmax", req->lmax, "with --all: largest unstrained cable length [m] (default 100)");
+       sub.add_option("--threads", req->threads, "with --all: threads (default 1)");
        return [req] { return run_ik(*req); };
      }});
 

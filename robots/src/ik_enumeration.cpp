@@ -116,7 +116,8 @@ IMat<I, 2, 2> cable_jacobian(const CableEquations& c, const F2& X, const I& L) {
 //   K = F~ - Y g(F~, L~) - (Y dg/dL(F~, [L])) ([L] - L~) + (I - Y J_F(X, [L])) (X - F~).
 // The mean value form in L keeps the two components of g correlated (Y dg/dL is nearly -dF/dL);
 // evaluating g(F~, [L]) directly would wrap it into a box as wide as |Y| |dg/dL| w(L).
-F2 cable_krawczyk(const CableEquations& c, const F2& X, const I& L, bool& inside) {
+F2 cable_krawczyk(const CableEquations& c, const F2& X, const I& L, bool& inside,
+                  const IMat<I, 2, 2>* J_over = nullptr) {
   const std::array<double, 2> xm = midpoint(X);
   const double Lm = mid(L);
   Eigen::Vector2d f0;
@@ -137,7 +138,18 @@ F2 cable_krawczyk(const CableEquations& c, const F2& X, const I& L, bool& inside
     ft[r] = I(Y(r, 0)) * g0[0] + I(Y(r, 1)) * g0[1] +
             (I(Y(r, 0)) * gl[0].v[0] + I(Y(r, 1)) * gl[1].v[0]) * dL;
   // ft is Y g(F~, L) already: apply the operator with the identity as preconditioner for it.
-  const IMat<I, 2, 2> JX = cable_jacobian(c, X, L);
+  // Over a tiny box the natural enclosure is as good and four times cheaper.
+  const bool tiny = width(L) <= 1e-9 * std::fabs(Lm) && width(X[0]) <= 1e-9 * mag(X[0]) &&
+                    width(X[1]) <= 1e-9 * (mag(X[0]) + mag(X[1]));
+  IMat<I, 2, 2> JX;
+  if (J_over) {
+    JX = *J_over;  // an enclosure over a box that contains X
+  } else if (tiny) {
+    F2 fX;
+    enclose_with_jacobian(CableAtLength<I>{&c, L}, X, fX, JX);
+  } else {
+    JX = cable_jacobian(c, X, L);
+  }
   const IMat<I, 2, 2> Cm = identity_minus(Y, JX);
   const F2 CE = times(Cm, F2{X[0] - xt[0], X[1] - xt[1]});
   const F2 K{xt[0] - ft[0] + CE[0], xt[1] - ft[1] + CE[1]};
@@ -166,6 +178,33 @@ F2 enclose_on(const CableEquations& c, const Piece& p, const I& l) {
     const bool small = width(Xn[0]) > 0.5 * width(X[0]) && width(Xn[1]) > 0.5 * width(X[1]);
     X = Xn;
     if (small) break;
+  }
+  return X;
+}
+
+// A tight certified enclosure of the curve at one length L (inside the piece box X): Newton in
+// floating point, then Krawczyk on a tiny box with eps-inflation; the piece box if that fails.
+F2 point_enclosure(const CableEquations& c, const F2& X, double L) {
+  std::array<double, 2> F = midpoint(X);
+  if (!solve_cable(c, L, F)) return X;
+  F2 B;
+  for (int k = 0; k < 2; ++k) {
+    const double r = 1e-11 * (std::fabs(F[0]) + std::fabs(F[1])) + 1e-13;
+    B[k] = I(F[k] - r, F[k] + r);
+  }
+  for (int it = 0; it < 6; ++it) {
+    bool inside = false;
+    const F2 K = cable_krawczyk(c, B, I(L), inside);
+    if (!bounded(K)) break;
+    if (inside) {
+      const F2 R{intersect(K[0], X[0]), intersect(K[1], X[1])};
+      return (R[0].is_empty() || R[1].is_empty()) ? X : R;
+    }
+    for (int k = 0; k < 2; ++k) {
+      const I h = hull(B[k], K[k]);
+      const double pad = 0.1 * width(h);
+      B[k] = I(h.lo() - pad, h.hi() + pad);
+    }
   }
   return X;
 }
@@ -212,7 +251,14 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
       }
       const I L(La, Lb);
       bool inside = false;
-      F2 K = cable_krawczyk(c, X, L, inside);
+      // One Jacobian enclosure over a generous box serves every inflation step inside it.
+      F2 big;
+      for (int k = 0; k < 2; ++k) {
+        const double pad = 0.5 * width(X[k]) + 1e-12;
+        big[k] = I(X[k].lo() - pad, X[k].hi() + pad);
+      }
+      const IMat<I, 2, 2> Jbig = cable_jacobian(c, big, L);
+      F2 K = cable_krawczyk(c, X, L, inside, &Jbig);
       // eps-inflation: the image is a little wider than the chord's box when J_F(X) is loose.
       for (int it = 0; it < 6 && !inside && bounded(K); ++it) {
         for (int k = 0; k < 2; ++k) {
@@ -220,7 +266,8 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
           const double pad = 0.05 * width(h);
           X[k] = I(h.lo() - pad, h.hi() + pad);
         }
-        K = cable_krawczyk(c, X, L, inside);
+        if (!(subset(X[0], big[0]) && subset(X[1], big[1]))) break;
+        K = cable_krawczyk(c, X, L, inside, &Jbig);
       }
       if (inside && K[0].lo() > 0.0) {
         pieces.push_back({L, K});
@@ -389,7 +436,7 @@ struct Enumerator {
     auto add = [&](auto&& self, const Piece& p, int depth) -> void {
       Graph g;
       if (graph_slopes(cable[i], p.F, p.L, g.dLdFx, g.dFzdFx)) {
-        g.Fa = enclose_on(cable[i], p, I(p.L.lo()));
+        g.Fa = point_enclosure(cable[i], p.F, p.L.lo());
         ps.push_back(p);
         graph[i].push_back(g);
         return;
@@ -748,18 +795,29 @@ IkEnumeration enumerate_ik(const CdprModel& model, const Eigen::Vector3d& C, dou
   IkEnumeration out;
   Enumerator en(model, C, T, opt);
 
+  // The six curves are independent: trace them in parallel.
+  std::array<std::string, kCables> error;
+  std::array<bool, kCables> reachable{};
+#pragma omp parallel for num_threads(std::max(1, opt.threads)) schedule(dynamic)
   for (int i = 0; i < kCables; ++i) {
-    const double L_lo = std::max(opt.L_min, shortest_length(en.cable[i], T));
-    if (L_lo >= opt.L_max) return out;  // cable i cannot reach B_i within the limits
-    std::vector<Piece> ps = trace_curve(en.cable[i], L_lo, opt.L_max);
-    out.stats.pieces += long(ps.size());
-    bool any = false;
-    for (Piece& p : ps) {
-      p.admissible = may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
-      any = any || p.admissible;
+    try {
+      const double L_lo = std::max(opt.L_min, shortest_length(en.cable[i], T));
+      if (L_lo >= opt.L_max) continue;  // cable i cannot reach B_i within the limits
+      reachable[i] = true;
+      std::vector<Piece> ps = trace_curve(en.cable[i], L_lo, opt.L_max);
+      for (Piece& p : ps) p.admissible = may_be_admissible(p.F, p.L, T, opt.L_min, opt.L_max);
+      en.set_pieces(i, std::move(ps));
+    } catch (const std::exception& e) {
+      error[i] = e.what();
     }
-    en.set_pieces(i, std::move(ps));
-    if (!any) {
+  }
+  for (int i = 0; i < kCables; ++i)
+    if (!error[i].empty()) throw std::runtime_error(error[i]);
+  for (int i = 0; i < kCables; ++i) {
+    out.stats.pieces += long(en.pieces[i].size());
+    bool any = false;
+    for (const Piece& p : en.pieces[i]) any = any || p.admissible;
+    if (!reachable[i] || !any) {  // no admissible length for cable i: no solution
       out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return out;
     }

@@ -1,0 +1,159 @@
+// The certified IK enumeration of MARIONET-CRANE against independent evidence: every admissible
+// solution that random-start Newton finds lies in a certified box, certified boxes are disjoint,
+// and each is certified again by Krawczyk in 128-bit MPFR intervals.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "catena/interval/mpfr_interval.hpp"
+#include "catena/robots/ik_enumeration.hpp"
+#include "catena/robots/robot.hpp"
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/kantorovich.hpp"
+#include "catena/solvers/krawczyk.hpp"
+#include "catena/solvers/newton.hpp"
+
+namespace {
+
+using catena::Interval;
+
+const catena::Robot& crane() {
+  static const catena::Robot r = catena::load_robot(std::string(CATENA_ROBOTS_DIR) + "/marionet-crane.json");
+  return r;
+}
+
+struct Pose {
+  Eigen::Vector3d C;
+  int expected;  // solutions found by this enumeration when the test was written (a regression guard)
+};
+// (2, 8, 2) is the paper's start pose; the others are poses of the z = 2 m slice.
+const std::vector<Pose> kPoses = {POSES_PLACEHOLDER};
+
+bool admissible(const std::array<double, 18>& q, double T, double L_max, double margin) {
+  for (int i = 0; i < 6; ++i) {
+    const double Fx = q[3 * i], Fz = q[3 * i + 1], L = q[3 * i + 2];
+    if (!(Fx > margin && Fx < T - margin && L > 0.0 && L < L_max - margin)) return false;
+    if (!(Fx * Fx + Fz * Fz < (T - margin) * (T - margin))) return false;
+  }
+  return true;
+}
+
+// Random starts in the domain: plain uniform boxes, and starts with each cable's own force solved
+// for a random length (so that long-cable branches are reached too).
+std::vector<std::array<double, 18>> random_newton(const catena::CdprModel& model, const Eigen::Vector3d& C,
+                                                  int runs, unsigned seed) {
+  const catena::IkSystem<6> ik(model, C);
+  const double T = crane().tension_limit;
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::array<double, 18>> found;
+  for (int run = 0; run < runs; ++run) {
+    std::array<double, 18> q;
+    for (int i = 0; i < 6; ++i) {
+      const auto g = model.geometry(i, C.x(), C.y(), C.z());
+      const double chord = std::hypot(g.d, g.h);
+      const double L = chord * (0.9 + (run % 2 ? 8.0 : 0.6) * u(gen) * u(gen));
+      q[3 * i + 2] = L;
+      q[3 * i] = T * (0.02 + 0.98 * u(gen));
+      q[3 * i + 1] = T * (2.0 * u(gen) - 1.0);
+    }
+    catena::NewtonOptions opt;
+    opt.damped = true;
+    opt.max_iterations = 60;
+    if (!catena::newton(ik, q, opt).converged) continue;
+    found.push_back(q);
+  }
+  return found;
+}
+
+class Enumeration : public ::testing::TestWithParam<Pose> {};
+
+TEST_P(Enumeration, CompleteDisjointAndCertifiedInMpfr) {
+  const Pose pose = GetParam();
+  const catena::CdprModel model(crane());
+  const double T = crane().tension_limit;
+  catena::IkEnumerationOptions opt;
+  const auto res = catena::enumerate_ik(model, pose.C, T, opt);
+  EXPECT_TRUE(res.undecided.empty()) << res.undecided.front().reason;
+  EXPECT_EQ(int(res.solutions.size()), pose.expected);
+
+  // Disjoint certified boxes.
+  for (std::size_t a = 0; a < res.solutions.size(); ++a)
+    for (std::size_t b = a + 1; b < res.solutions.size(); ++b)
+      EXPECT_FALSE(catena::overlap(res.solutions[a].box, res.solutions[b].box));
+
+  // Every admissible zero found by random-start Newton, certified on its own, is one of them.
+  const catena::IkSystem<6> ik(model, pose.C);
+  int checked = 0;
+  for (const auto& q : random_newton(model, pose.C, 1700, 17u)) {
+    if (!admissible(q, T, opt.L_max, 1e-6)) continue;
+    const auto cert = catena::verify_root<Interval>(ik, q);
+    ASSERT_TRUE(cert.certified());
+    int hits = 0;
+    for (const auto& s : res.solutions) hits += catena::overlap(s.box, cert.enclosure);
+    EXPECT_EQ(hits, 1) << "a solution found by Newton is missing: L0 = " << q[2] << " " << q[5] << " "
+                       << q[8] << " " << q[11] << " " << q[14] << " " << q[17];
+    ++checked;
+  }
+  if (pose.expected > 0) EXPECT_GT(checked, 0);
+
+  // Each certified box again, by Krawczyk in 128-bit MPFR intervals.
+  catena::MpfrInterval::PrecisionScope bits(128);
+  for (const auto& s : res.solutions) {
+    const auto c = catena::verify_root<catena::MpfrInterval>(ik, s.q);
+    ASSERT_TRUE(c.certified()) << to_string(c.status);
+    for (int k = 0; k < 18; ++k) {
+      const Interval e = catena::to_interval(c.enclosure[k]);
+      EXPECT_FALSE(catena::intersect(e, s.box[k]).is_empty()) << k;
+      EXPECT_LE(catena::width(e), catena::width(s.box[k]) + 1e-9) << k;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(MarionetCrane, Enumeration, ::testing::ValuesIn(kPoses));
+
+TEST(Enumeration, ThreadCountDoesNotChangeTheResult) {
+  const catena::CdprModel model(crane());
+  catena::IkEnumerationOptions one, two;
+  two.threads = 2;
+  const auto a = catena::enumerate_ik(model, kPoses.front().C, crane().tension_limit, one);
+  const auto b = catena::enumerate_ik(model, kPoses.front().C, crane().tension_limit, two);
+  EXPECT_EQ(a.stats.boxes, b.stats.boxes);
+  ASSERT_EQ(a.solutions.size(), b.solutions.size());
+  for (std::size_t i = 0; i < a.solutions.size(); ++i)
+    for (int k = 0; k < 18; ++k) EXPECT_TRUE(a.solutions[i].box[k] == b.solutions[i].box[k]);
+}
+
+TEST(Enumeration, ReproducesTheValuesOfModelMd) {
+  const catena::CdprModel model(crane());
+  const auto r = catena::enumerate_ik(model, {2, 8, 2}, crane().tension_limit);
+  const double L0[6] = {10.2225, 14.3313, 11.8654, 12.5102, 10.4431, 7.9787};
+  int hits = 0;
+  for (const auto& s : r.solutions) {
+    bool same = true;
+    for (int i = 0; i < 6; ++i) same = same && std::fabs(s.q[3 * i + 2] - L0[i]) < 1e-3;
+    hits += same;
+  }
+  EXPECT_EQ(hits, 1);
+}
+
+TEST(Enumeration, KantorovichCertifiesTheIkSolutionWithScaling) {
+  const catena::CdprModel model(crane());
+  const auto r = catena::enumerate_ik(model, {2, 8, 2}, crane().tension_limit);
+  ASSERT_FALSE(r.solutions.empty());
+  const catena::IkSystem<6> ik(model, {2, 8, 2});
+  catena::KantorovichOptions opt;
+  for (int i = 0; i < 6; ++i) opt.scale.insert(opt.scale.end(), {256.0, 256.0, 8.0});
+  const auto k = catena::kantorovich(ik, r.solutions.front().q, opt);
+  EXPECT_TRUE(k.certified()) << to_string(k.status);
+}
+
+TEST(Enumeration, RejectsBadInput) {
+  const catena::CdprModel model(crane());
+  EXPECT_THROW(catena::enumerate_ik(model, {2, 8, 2}, -1.0), std::invalid_argument);
+  catena::IkEnumerationOptions opt;
+  opt.L_max = 0.0;
+  EXPECT_THROW(catena::enumerate_ik(model, {2, 8, 2}, 505.0, opt), std::invalid_argument);
+}
+
+}  // namespace
