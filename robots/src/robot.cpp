@@ -182,7 +182,7 @@ Robot load_robot(const std::filesystem::path& file) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers that overflow (1e999)
     std::string what = e.what();
     for (char& ch : what)
       if (ch == '\n') ch = ' ';

@@ -1,2 +1,5 @@
 catena_test(test_cable SOURCES test_cable.cpp LIBS catena::robots)
 catena_test(test_model SOURCES test_model.cpp LIBS catena::robots)
+catena_test(test_robot_file SOURCES test_robot_file.cpp LIBS catena::robots)
+catena_test(test_cli_ik SOURCES test_cli_ik.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_ik catena)

@@ -1,0 +1,134 @@
+// catena ik, run as a user runs it: the model.md values, the JSON shape, and every bad input
+// giving one line on stderr and exit code 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliRun catena(const std::string& args) {
+  const fs::path tmp = fs::temp_directory_path() / ("catena-cli-" + std::to_string(::getpid()));
+  const std::string cmd = std::string(CATENA_BINARY_DIR "/apps/catena ") + args + " >" + tmp.string() +
+                          ".out 2>" + tmp.string() + ".err";
+  CliRun r;
+  const int status = std::system(cmd.c_str());
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(tmp.string() + ".out");
+  r.err = slurp(tmp.string() + ".err");
+  fs::remove(tmp.string() + ".out");
+  fs::remove(tmp.string() + ".err");
+  return r;
+}
+
+const std::string kMarionet = CATENA_SOURCE_DIR "/robots/marionet-crane.json";
+
+void expect_input_error(const CliRun& r, const std::string& part) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("catena: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+  EXPECT_NE(r.err.find(part), std::string::npos) << "'" << part << "' not in: " << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(CliIk, TableShowsTheModelMdValues) {
+  const CliRun r = catena("ik " + kMarionet + " --pose 2,8,2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The rows "i Fx Fz L0 T_B T_A lowest": model.md's values to 4 significant digits.
+  const double want[6][4] = {{298.46, -185.01, 10.2225, 351.15}, {302.73, -171.84, 14.3313, 348.10},
+                             {191.77, -168.42, 11.8654, 255.23}, {354.15, -146.40, 12.5102, 383.21},
+                             {260.77, -148.29, 10.4431, 299.99}, {143.55, -161.04, 7.9787, 215.73}};
+  std::istringstream lines(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream ls(line);
+    int i = 0;
+    double v[6];
+    if (!(ls >> i >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5]) || i < 1 || i > 6) continue;
+    for (int k = 0; k < 4; ++k) {
+      const double w = want[i - 1][k];
+      EXPECT_NEAR(v[k], w, 0.5 * std::pow(10.0, std::floor(std::log10(std::fabs(w))) - 3)) << line;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 6) << r.out;
+  EXPECT_NE(r.out.find("residual"), std::string::npos);
+}
+
+TEST(CliIk, JsonHasTheDocumentedFields) {
+  const CliRun r = catena("ik marionet-crane --pose 2,8,2 --json");  // a shipped robot by name
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robot"], "MARIONET-CRANE");
+  EXPECT_EQ(j["pose"].size(), 6u);
+  ASSERT_EQ(j["solutions"].size(), 1u);
+  const auto& s = j["solutions"][0];
+  ASSERT_EQ(s["cables"].size(), 6u);
+  const double TB[] = {351.15, 348.10, 255.23, 383.21, 299.99, 215.73};
+  for (int i = 0; i < 6; ++i) {
+    const auto& c = s["cables"][i];
+    for (const char* f : {"Fx", "Fz", "L0", "tension_B", "tension_A", "lowest_z"})
+      EXPECT_TRUE(c.contains(f) && c[f].is_number()) << f;
+    EXPECT_NEAR(c["tension_B"].get<double>(), TB[i], 0.006);
+  }
+  EXPECT_LE(s["residual"].get<double>(), 1e-9);
+}
+
+TEST(CliIk, EightCablesAndOrientation) {
+  const CliRun r = catena("ik cogiro-calibrated --pose 0,0,2,0,0,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["solutions"][0]["cables"].size(), 8u);
+}
+
+TEST(CliIk, BadPoseSyntax) {
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,8"), "expected 3 or 6 numbers");
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,abc,2"), "'abc' is not a number");
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,8,2,"), "trailing comma");
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,8,2x"), "'2x' is not a number");
+}
+
+TEST(CliIk, NonFiniteNumbers) {
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,nan,2"), "not a finite number");
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,8,inf"), "not a finite number");
+  expect_input_error(catena("ik " + kMarionet + " --pose 2,8,1e999"), "not a finite number");
+}
+
+TEST(CliIk, UnknownOrBadRobotFile) {
+  expect_input_error(catena("ik /nonexistent/robot.json --pose 2,8,2"),
+                     "/nonexistent/robot.json: cannot open the robot file");
+  const fs::path bad = fs::temp_directory_path() / ("catena-bad-" + std::to_string(::getpid()) + ".json");
+  {
+    std::string text = slurp(kMarionet);
+    const std::string from = "\"E\": 1e9";
+    text.replace(text.find(from), from.size(), "\"E\": -1e9");
+    std::ofstream(bad) << text;
+  }
+  expect_input_error(catena("ik " + bad.string() + " --pose 2,8,2"), "field 'cable.E': must be > 0");
+  fs::remove(bad);
+}
+
+TEST(CliIk, PoseOutsideTheWorkspace) {
+  expect_input_error(catena("ik " + kMarionet + " --pose 40,8,2"), "pose (40,8,2) is outside the workspace: ");
+}
+
+}  // namespace
