@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "catena/robots/ik_enumeration.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/kantorovich.hpp"
 #include "catena/workspace/geometry.hpp"
@@ -239,11 +240,41 @@ class Tracer {
 };
 
 std::vector<Qv> Tracer::start_solutions() {
-  // TODO(H3 enumeration): all IK solutions, certified; until then the floating-point IK's one.
   std::vector<Qv> sols;
-  if (auto q = float_ik(model_, opt_.start_x, opt_.start_y, opt_.z)) sols.push_back(*q);
-  rep_.notes.push_back("IK at the start pose: one floating-point solution (Newton from the ideal-cable "
-                       "solution), not a certified enumeration of all solutions");
+  const Eigen::Vector3d C(opt_.start_x, opt_.start_y, opt_.z);
+  if (!opt_.certified || opt_.ideal) {
+    // The enumeration is for sagging cables and proves what it returns; --float and the
+    // ideal-cable model start from the floating-point IK's one solution instead.
+    if (auto q = float_ik(model_, opt_.start_x, opt_.start_y, opt_.z)) sols.push_back(*q);
+    rep_.notes.push_back(std::string("IK at the start pose: one floating-point solution (Newton from the "
+                                     "ideal-cable solution, ") +
+                         (opt_.ideal ? "ideal-cable model" : "--float") +
+                         "), not a certified enumeration of all solutions");
+    return sols;
+  }
+  IkEnumerationOptions eo;
+  eo.L_max = std::isfinite(opt_.L_max) ? opt_.L_max : 100.0;
+  eo.threads = opt_.threads;
+  say("extremal", "enumerating the IK solutions at the start pose (L0 <= " + std::to_string(eo.L_max) + " m)");
+  const IkEnumeration en = enumerate_ik(model_, C, opt_.T, eo);
+  for (const CertifiedIk& s : en.solutions) sols.push_back(s.q);
+  rep_.counts["ik_certified"] = long(en.solutions.size());
+  rep_.counts["ik_undecided"] = long(en.undecided.size());
+  rep_.timings["ik_enumeration"] = en.stats.seconds;
+  std::ostringstream os;
+  os << "IK at the start pose: certified enumeration (L0 <= " << eo.L_max << " m, " << en.stats.boxes
+     << " boxes): " << en.solutions.size() << " certified solution(s), one branch each (from the Newton point "
+     << "of its certified box), " << en.undecided.size() << " undecided box(es)";
+  if (en.stats.truncated) os << "; the search was truncated at max_boxes, so solutions may be missing";
+  rep_.notes.push_back(os.str());
+  for (std::size_t k = 0; k < en.undecided.size(); ++k) {
+    const UndecidedIk& u = en.undecided[k];
+    std::ostringstream ou;
+    ou << "IK undecided box " << k << " at the start pose (" << u.reason << "): L0 in";
+    for (int i = 0; i < n; ++i) ou << " [" << u.box[3 * i + 2].lo() << ", " << u.box[3 * i + 2].hi() << "]";
+    ou << "; no branch traced from it";
+    rep_.notes.push_back(ou.str());
+  }
   return sols;
 }
 
