@@ -12,7 +12,7 @@
 int main(int argc, char** argv) {
   const catena::Robot robot = catena::load_robot(std::string(CATENA_ROBOTS_DIR) + "/marionet-crane.json");
   const catena::CdprModel model(robot);
-  std::vector<Eigen::Vector3d> poses = {{2, 8, 2}, {0, 8, 2}, {4, 8, 2}, {2, 4, 2}, {2, 12, 2}, {5, 14, 2}};
+  std::vector<Eigen::Vector3d> poses = {{2, 8, 2}, {2, 6, 2}, {3, 5, 2}, {1.5, 7, 2}, {2, 9.5, 2}, {4, 8, 2}};
   if (argc == 4) poses = {{std::atof(argv[1]), std::atof(argv[2]), std::atof(argv[3])}};
   std::printf("%-16s %7s %9s %8s %6s %6s %8s %9s %9s\n", "pose [m]", "threads", "time [s]", "boxes",
               "sols", "undec", "pieces", "t/t(1)", "curves[s]");

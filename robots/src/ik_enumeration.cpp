@@ -10,7 +10,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "catena/robots/ik.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/branch_and_prune.hpp"
 #include "catena/solvers/krawczyk.hpp"
@@ -237,7 +236,6 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
   std::array<double, 2> Fa{tau * c.dd / chord, tau * c.hd / chord + 0.5 * w * La};
   if (!solve_cable(c, La, Fa)) throw std::runtime_error("IK enumeration: cable curve start failed");
   double step = 0.01 * La;
-  static const bool dbg = std::getenv("CATENA_ENUM_DEBUG") != nullptr;
   while (La < L_max) {
     const double Lb = std::min(L_max, La + step);
     std::array<double, 2> Fb = Fa;
@@ -277,7 +275,6 @@ std::vector<Piece> trace_curve(const CableEquations& c, double L_lo, double L_ma
         done = true;
       }
     }
-    if (dbg) std::fprintf(stderr, "trace L %.6f step %.3g F %.4f %.4f done %d\n", La, step, Fa[0], Fa[1], int(done));
     if (!done) {
       step *= 0.5;
       if (step < 1e-10 * La) throw std::runtime_error("IK enumeration: cable curve tracing stalled");
@@ -586,8 +583,9 @@ struct Enumerator {
     const auto g0 = c(D(fx), D::variable(z[0], 0), D::variable(z[1], 1));
     Eigen::Matrix2d J0;
     J0 << g0[0].v[0], g0[0].v[1], g0[1].v[0], g0[1].v[1];
-    const auto Y = approximate_inverse<2>(J0);
-    if (!Y) return true;
+    const double det0 = J0.determinant();
+    if (!std::isfinite(det0) || det0 == 0.0) return true;
+    const std::optional<Eigen::Matrix2d> Y = J0.inverse().eval();
     const F2 zt{I(z[0]), I(z[1])};
     const auto gt = c(Fx, zt[0], zt[1]);
     const F2 ft{gt[0], gt[1]};
@@ -659,12 +657,6 @@ struct Enumerator {
         for (int k = 0; k < 3; ++k) d += (Wx[e][dep_[k]] + Wz[e][dep_[k]] * slope[dep_[k]]) * M[k][j];
         JG[r][j] = d;
       }
-    }
-    if (std::getenv("CATENA_ENUM_PROBE")) {
-      for (int r = 0; r < 3; ++r)
-        std::fprintf(stderr, "  ft [%.4g %.4g]  JG [%.4g %.4g] [%.4g %.4g] [%.4g %.4g]\n", ft[r].lo(), ft[r].hi(), JG[r][0].lo(), JG[r][0].hi(), JG[r][1].lo(), JG[r][1].hi(), JG[r][2].lo(), JG[r][2].hi());
-      for (int i = 0; i < kCables; ++i)
-        std::fprintf(stderr, "  mid %d: Fx [%.6f %.6f] Fz [%.6f %.6f] slope [%.4g %.4g]\n", i, Fxm[i].lo(), Fxm[i].hi(), at_mid[i].Fz.lo(), at_mid[i].Fz.hi(), slope[i].lo(), slope[i].hi());
     }
     if (!bounded(ft)) return BoxTest::Failed;
     const auto Y = approximate_inverse<3>(mid_matrix(JG));
@@ -831,24 +823,6 @@ IkEnumeration enumerate_ik(const CdprModel& model, const Eigen::Vector3d& C, dou
     en.parts_over(en.free_[j], I(0.0, T), false, parts);
     if (parts.empty()) return out;
     t0box[j] = Enumerator::hull_of(parts).Fx;
-  }
-  if (const char* probe = std::getenv("CATENA_ENUM_PROBE")) {
-    // Debug: a box of half-width `probe` newtons around the floating-point solution.
-    const IkSolution sol = solve_ik(model, C);
-    const double r = std::atof(probe);
-    std::array<I, 3> t;
-    for (int j = 0; j < 3; ++j) t[j] = I(sol.q[3 * en.free_[j]] - r, sol.q[3 * en.free_[j]] + r);
-    std::fprintf(stderr, "free %d %d %d dep %d %d %d\n", en.free_[0], en.free_[1], en.free_[2], en.dep_[0], en.dep_[1], en.dep_[2]);
-    for (int i = 0; i < 6; ++i) std::fprintf(stderr, "sol cable %d: Fx %.4f Fz %.4f L %.4f; curve Fx [%.3f %.3f]\n", i, sol.q[3*i], sol.q[3*i+1], sol.q[3*i+2], en.curve_fx[i].lo(), en.curve_fx[i].hi());
-    std::array<Part, kCables> H;
-    std::array<I, 3> tc = t;
-    const bool ok = en.contract(tc, H);
-    std::fprintf(stderr, "contract: %d  t [%.4f %.4f] [%.4f %.4f] [%.4f %.4f]\n", int(ok), tc[0].lo(), tc[0].hi(), tc[1].lo(), tc[1].hi(), tc[2].lo(), tc[2].hi());
-    for (int i = 0; i < 6; ++i) std::fprintf(stderr, "  H %d: Fx [%.4f %.4f] Fz [%.4f %.4f] L [%.4f %.4f]\n", i, H[i].Fx.lo(), H[i].Fx.hi(), H[i].Fz.lo(), H[i].Fz.hi(), H[i].L.lo(), H[i].L.hi());
-    std::array<Part, kCables> am;
-    std::array<I, 3> tn = t;
-    const BoxTest bt = en.newton(tn, am);
-    std::fprintf(stderr, "newton: %d  t [%.4f %.4f] [%.4f %.4f] [%.4f %.4f]\n", int(bt), tn[0].lo(), tn[0].hi(), tn[1].lo(), tn[1].hi(), tn[2].lo(), tn[2].hi());
   }
   BranchAndPruneOptions bp;
   bp.threads = opt.threads;

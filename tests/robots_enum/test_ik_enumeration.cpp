@@ -27,7 +27,7 @@ struct Pose {
   int expected;  // solutions found by this enumeration when the test was written (a regression guard)
 };
 // (2, 8, 2) is the paper's start pose; the others are poses of the z = 2 m slice.
-const std::vector<Pose> kPoses = {POSES_PLACEHOLDER};
+const std::vector<Pose> kPoses = {{{2, 8, 2}, 1}, {{2, 6, 2}, 1}, {{3, 5, 2}, 1}, {{1.5, 7, 2}, 1}, {{2, 9.5, 2}, 1}, {{4, 8, 2}, 0}};
 
 bool admissible(const std::array<double, 18>& q, double T, double L_max, double margin) {
   for (int i = 0; i < 6; ++i) {
@@ -95,7 +95,9 @@ TEST_P(Enumeration, CompleteDisjointAndCertifiedInMpfr) {
                        << q[8] << " " << q[11] << " " << q[14] << " " << q[17];
     ++checked;
   }
-  if (pose.expected > 0) EXPECT_GT(checked, 0);
+  if (pose.expected > 0) {
+    EXPECT_GT(checked, 0);
+  }
 
   // Each certified box again, by Krawczyk in 128-bit MPFR intervals.
   catena::MpfrInterval::PrecisionScope bits(128);
