@@ -195,20 +195,30 @@ Tube<I, Fam::N> tube_test(const Fam& fam, int P, const std::array<double, Fam::N
   const auto Y = approximate_inverse<M>(Ju);
   if (!Y) return t;
 
-  // G(S) by the mean value form around the middle.
-  Box<I, M> Gm;
-  fam(t.centre(Sm), Gm);
+  // G(S) by the second-order Taylor form around the middle: G(s~) + G'(s~) h + G''(S) h^2 / 2,
+  // h = S - s~ (G' at the point s~, G'' over S, both by the dual type; c is linear in s, so
+  // G'' = F''[c', c'] and the dependency of the interval evaluation enters at third order only).
   using D1 = Dual<I, 1>;
-  std::array<D1, NU> xd;
-  const Box<I, NU> cS = t.centre(S);
+  using D2 = Dual<D1, 1>;
+  const Box<I, NU> cm = t.centre(Sm), cS = t.centre(S);
+  std::array<D1, NU> xm;
+  std::array<D2, NU> x2;
   for (int k = 0; k < NU; ++k) {
-    xd[k] = D1(cS[k]);
-    xd[k].v[0] = I(t.g[k]);
+    xm[k] = D1(cm[k]);
+    xm[k].v[0] = I(t.g[k]);
+    D1 inner(cS[k]);
+    inner.v[0] = I(t.g[k]);
+    x2[k] = D2(inner);
+    x2[k].v[0] = D1(I(t.g[k]));
   }
-  std::array<D1, M> Gd;
-  fam(xd, Gd);
+  std::array<D1, M> Gm;
+  fam(xm, Gm);
+  std::array<D2, M> G2;
+  fam(x2, G2);
+  const I h = S - Sm;
+  const I h2 = sqr(h) * I(0.5);
   Box<I, M> G;
-  for (int i = 0; i < M; ++i) G[i] = Gm[i] + Gd[i].v[0] * (S - Sm);
+  for (int i = 0; i < M; ++i) G[i] = Gm[i].a + Gm[i].v[0] * h + G2[i].v[0].v[0] * h2;
   if (!bounded(G)) {
     t.outcome = Outcome::not_evaluable;
     return t;
