@@ -119,6 +119,11 @@ TEST(Trace, MarionetCraneSlice) {
   // Values of this implementation, committed with the test (see docs/report.md).
   EXPECT_EQ(all, (std::set<int>{3, 4, 5, 6}));
   EXPECT_EQ(rep.end_points.size(), 4u);
+  // The certified enumeration at the start pose (L0 <= 100 m) finds one admissible IK solution and
+  // leaves nothing undecided: one branch.
+  EXPECT_EQ(rep.counts.at("ik_certified"), 1);
+  EXPECT_EQ(rep.counts.at("ik_undecided"), 0);
+  EXPECT_EQ(rep.counts.at("branches"), 1);
   EXPECT_NEAR(rep.union_area, kExpectedArea, 0.02 * kExpectedArea);
   long certified = rep.counts.at("certified_vertices"), vertices = rep.counts.at("vertices");
   EXPECT_GT(certified, vertices * 9 / 10);

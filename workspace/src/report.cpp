@@ -262,7 +262,10 @@ std::string polylines_csv(const Report& r) {
   os << "arc,branch,kind,leading,index,x,y,certified\n";
   for (const Arc& a : r.arcs) {
     std::string lead;
-    for (int c : a.cables()) lead += (lead.empty() ? "" : "+") + std::to_string(c);
+    for (int c : a.cables()) {
+      if (!lead.empty()) lead += '+';
+      lead += std::to_string(c);
+    }
     for (std::size_t k = 0; k < a.vertices.size(); ++k) {
       const Vertex& v = a.vertices[k];
       os << a.id << ',' << a.branch << ',' << a.kind << ',' << lead << ',' << k << ',' << v.x << ','
