@@ -12,7 +12,7 @@
 //   of the curve. With Y ~ J_u^-1 at the middle, for every s in S the Krawczyk operator of F(., s)
 //   on c(s) + [-R, R] lies in c(s) + [-b, b] where
 //       b = |Y G(S)| + |I - Y J_u(U)| R,   G(s) = F(c(s), s),   U = hull of the tube,
-//   G(S) enclosed by the mean value form G(s~) + G'(S) (S - s~) (G' by Dual<I, 1>: second order
+//   G(S) enclosed by the Taylor form G(s~) + G'(s~) h + G''(S) h^2/2 (nested duals: second order
 //   small, since the chord follows the curve). b < R proves: for every s in S exactly one zero in
 //   c(s) + [-R, R], lying in c(s) + [-b, b]; J_u is nonsingular over U, so these zeros form one
 //   smooth curve without change of branch. The derivative of that curve, du/ds = -J_u^-1 F_s, is
