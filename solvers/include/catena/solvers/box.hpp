@@ -110,9 +110,14 @@ template <int N>
 std::optional<Eigen::Matrix<double, N, N>> approximate_inverse(const Eigen::Matrix<double, N, N>& A) {
   if (!A.allFinite()) return std::nullopt;
   Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(A);
-  if (!lu.isInvertible() || lu.rcond() < 1e-15) return std::nullopt;
-  Eigen::Matrix<double, N, N> Y = lu.inverse();
+  if (!lu.isInvertible()) return std::nullopt;
+  // solve(I) rather than inverse(), and the reciprocal 1-norm condition number from Y itself rather
+  // than lu.rcond(): both Eigen paths trip GCC 12 -Wmaybe-uninitialized false positives
+  // (ConditionEstimator.h at N = 19, the copy of FullPivLU in Inverse<> at N = 2).
+  const Eigen::Matrix<double, N, N> Y = lu.solve(Eigen::Matrix<double, N, N>::Identity());
   if (!Y.allFinite()) return std::nullopt;
+  const double rcond = 1.0 / (A.cwiseAbs().colwise().sum().maxCoeff() * Y.cwiseAbs().colwise().sum().maxCoeff());
+  if (!(rcond >= 1e-15)) return std::nullopt;
   return Y;
 }
 
