@@ -629,7 +629,13 @@ void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seed
       double eps = 0.02;
       StepOptions so = sopt_;
       so.eps_max = 0.1;
-      while (std::fabs(p - p0) < 3.0) {
+      // A budget of steps: near a fold the certified step shrinks towards step_min and the probe
+      // would crawl (seen on the L0 <= 25 m slice).
+      for (int it = 0; std::fabs(p - p0) < 3.0; ++it) {
+        if (it == 400) {
+          pr.stop = "steps";
+          break;
+        }
         const auto dq = parameter_derivative(make, p, q);
         const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, q_floor(0), so);
         tests_ += st.tests;
