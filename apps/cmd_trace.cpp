@@ -1,9 +1,11 @@
 // catena trace ROBOT: the certified border of a horizontal slice of the workspace (paper III).
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "catena/robots/robot.hpp"
+#include "catena/verify/verify.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "command.hpp"
 
@@ -65,6 +67,37 @@ catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::
   return o;
 }
 
+// A report is called certified only when verify/, which trusts nothing the tracer proved,
+// accepts every item of it; otherwise it goes out marked uncertified, with the count refused.
+void certify_by_verify(catena::workspace::Report& rep, const catena::Robot& robot, int threads) {
+  catena::verify::VerifyOptions vo;
+  vo.robot = &robot;
+  vo.threads = threads;
+  vo.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
+  catena::verify::VerificationResult v;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    v = catena::verify::verify_report(rep, vo);
+  } catch (const catena::verify::InputError& e) {
+    throw InputError(e.what());
+  }
+  rep.timings["verify"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.counts["verified_items"] = v.certified + v.not_certified;
+  rep.counts["verified_certified"] = v.certified;
+  rep.counts["verified_not_certified"] = v.not_certified;
+  if (!v.all_certified()) {
+    rep.slice.certified = false;
+    rep.notes.push_back("verify refused " + std::to_string(v.not_certified) + " of " +
+                        std::to_string(v.certified + v.not_certified) +
+                        " items (catena verify lists them): the report is not certified");
+  } else {
+    std::ostringstream os;
+    os << "verify (double intervals) certified all " << v.certified
+       << " items; Hausdorff bound of the polygon to the true border " << v.hausdorff << " m";
+    rep.notes.push_back(os.str());
+  }
+}
+
 int run_trace(const TraceArgs& a) {
   catena::Robot robot;
   try {
@@ -80,6 +113,7 @@ int run_trace(const TraceArgs& a) {
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
+  if (rep.slice.certified) certify_by_verify(rep, robot, a.threads);
   const std::filesystem::path out(a.output);
   catena::app::write_file_atomically(out, catena::workspace::to_json_text(rep));
   std::filesystem::path csv = out;
