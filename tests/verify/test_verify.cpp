@@ -67,7 +67,9 @@ TEST(Verify, EveryItemOfTheTracersReportIsCertifiedInDouble) {
   // The tracer's Newton points are accurate: the certified distance to the true solution is
   // far below the box (1e-9 relative), and the polygon follows the border to within millimetres.
   for (const auto& it : v.items) {
-    if (it.kind == "vertex") EXPECT_LT(it.radius, 1e-10);
+    if (it.kind == "vertex") {
+      EXPECT_LT(it.radius, 1e-10);
+    }
     if (it.kind == "arc") {
       EXPECT_GT(it.hausdorff, 0.0);
       EXPECT_LT(it.hausdorff, 1e-2);
