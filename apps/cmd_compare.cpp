@@ -11,6 +11,10 @@
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 
+namespace catena::app {
+catena::workspace::Report read_report(const std::string& path);  // cmd_verify.cpp
+}
+
 namespace {
 
 using catena::app::InputError;
@@ -20,17 +24,6 @@ struct CompareArgs {
   std::string a, b, output, plot;
 };
 
-catena::workspace::Report read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read report " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  try {
-    return catena::workspace::report_from_json_text(ss.str());
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + e.what());
-  }
-}
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -39,7 +32,7 @@ std::string quote(const std::string& s) {
 }
 
 int run_compare(const CompareArgs& a) {
-  const auto A = read(a.a), B = read(a.b);
+  const auto A = catena::app::read_report(a.a), B = catena::app::read_report(a.b);
   const catena::verify::Comparison c = catena::verify::compare_reports(A, B);
   nlohmann::json j = catena::verify::to_json(c);
   j["a"] = a.a;

@@ -9,17 +9,9 @@
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 
-namespace {
+namespace catena::app {
 
-using catena::app::InputError;
-
-struct VerifyArgs {
-  std::string report, output, robot;
-  int precision = 53, threads = 1;
-  bool allow_uncertain = false, hansen_sengupta = false, no_pieces = false;
-  double tolerance = 1e-9, max_hausdorff = 0.0;
-};
-
+// A report file, read and checked; bad input is one line (also used by cmd_compare.cpp).
 catena::workspace::Report read_report(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read report " + path);
@@ -32,13 +24,26 @@ catena::workspace::Report read_report(const std::string& path) {
   }
 }
 
+}  // namespace catena::app
+
+namespace {
+
+using catena::app::InputError;
+
+struct VerifyArgs {
+  std::string report, output, robot;
+  int precision = 53, threads = 1;
+  bool allow_uncertain = false, hansen_sengupta = false, no_pieces = false;
+  double tolerance = 1e-9, max_hausdorff = 0.0;
+};
+
 int run_verify(const VerifyArgs& a) {
   if (a.threads < 1) throw InputError("--threads must be at least 1");
   if (a.precision != 53 && a.precision != 113 && a.precision != 256)
     throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(a.precision) + ")");
   if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
   if (!(a.max_hausdorff >= 0.0)) throw InputError("--max-hausdorff must be >= 0");
-  const catena::workspace::Report rep = read_report(a.report);
+  const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerifyOptions o;
   o.precision = a.precision;
   o.threads = a.threads;
