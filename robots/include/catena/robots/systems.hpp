@@ -88,6 +88,32 @@ struct BorderSystem {
   }
 };
 
+// The equations of a singular point, shared by SingularSystem and verify/'s singular curves:
+// f[0, K) = IK(q, X), f[K, 2K) = J_q(q, X) v, f[2K] = c . v - 1, with K = 2n + 6 = 3n rows.
+// J_q v is the derivative of the IK residuals along v: one evaluation with Dual<T, 1> seeded by v,
+// so the outer Jacobian (Dual<T, N> over this) still comes from the dual type.
+template <int n, class T>
+void singular_residuals(const CdprModel& model, const T* q, const T* v, const T& x, const T& y,
+                        const T& z, const double* c, T* f) {
+  static_assert(n == 6, "the singular-point system is square for 6 cables only");
+  constexpr int Q = 3 * n, K = 2 * n + 6;
+  using D = Dual<T, 1>;
+  std::array<D, Q> qd;
+  for (int i = 0; i < Q; ++i) {
+    qd[i] = D(q[i]);
+    qd[i].v[0] = v[i];
+  }
+  std::array<D, K> fd;
+  model.ik_residuals(qd.data(), D(x), D(y), D(z), fd.data());
+  for (int i = 0; i < K; ++i) {
+    f[i] = fd[i].a;
+    f[K + i] = fd[i].v[0];
+  }
+  T cv = T(-1.0);
+  for (int i = 0; i < Q; ++i) cv = cv + c[i] * v[i];
+  f[2 * K] = cv;
+}
+
 template <int n>
 struct SingularSystem {
   static_assert(n == 6, "SingularSystem: the IK must be square (n = 6)");
@@ -117,24 +143,8 @@ struct SingularSystem {
 
   template <class T>
   void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
-    constexpr int K = 2 * n + 6;
     const std::array<T, 3> p = position(x);
-    // One directional derivative: q + eps v, the pose constant. Its value part is IK(q, X).
-    using D = Dual<T, 1>;
-    std::array<D, Q> qd;
-    for (int i = 0; i < Q; ++i) {
-      qd[i] = D(x[i]);
-      qd[i].v[0] = x[Q + i];
-    }
-    std::array<D, K> fd;
-    model->ik_residuals(qd.data(), D(p[0]), D(p[1]), D(p[2]), fd.data());
-    for (int i = 0; i < K; ++i) {
-      f[i] = fd[i].a;
-      f[K + i] = fd[i].v[0];
-    }
-    T cv = T(-1.0);
-    for (int i = 0; i < Q; ++i) cv = cv + c[i] * x[Q + i];
-    f[K + Q] = cv;
+    singular_residuals<n>(*model, x.data(), x.data() + Q, p[0], p[1], p[2], c.data(), f.data());
   }
 };
 

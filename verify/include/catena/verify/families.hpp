@@ -17,6 +17,7 @@
 
 #include "catena/interval/dual.hpp"
 #include "catena/robots/model.hpp"
+#include "catena/robots/systems.hpp"
 
 namespace catena::verify {
 
@@ -48,23 +49,7 @@ struct SingularFamily {
 
   template <class T>
   void operator()(const std::array<T, N>& u, std::array<T, M>& f) const {
-    constexpr int K = kQ;  // 2n + 6 = 3n for n = 6
-    // J_q v as the derivative of the IK residuals along v (as SingularSystem does).
-    using D = Dual<T, 1>;
-    std::array<D, kQ> qd;
-    for (int i = 0; i < kQ; ++i) {
-      qd[i] = D(u[i]);
-      qd[i].v[0] = u[kQ + i];
-    }
-    std::array<D, K> fd;
-    model->ik_residuals(qd.data(), D(u[X]), D(u[Y]), D(T(z)), fd.data());
-    for (int i = 0; i < K; ++i) {
-      f[i] = fd[i].a;
-      f[K + i] = fd[i].v[0];
-    }
-    T cv = T(-1.0);
-    for (int i = 0; i < kQ; ++i) cv = cv + c[i] * u[kQ + i];
-    f[K + kQ] = cv;
+    singular_residuals<6>(*model, u.data(), u.data() + kQ, u[X], u[Y], T(z), c.data(), f.data());
   }
 };
 
