@@ -10,10 +10,7 @@
 #include "catena/verify/compare.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
-
-namespace catena::app {
-catena::workspace::Report read_report(const std::string& path);  // cmd_verify.cpp
-}
+#include "common.hpp"
 
 namespace {
 

@@ -8,11 +8,7 @@
 #include "catena/robots/robot.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "command.hpp"
-
-namespace catena::app {
-std::filesystem::path resolve_robot(const std::string& arg);  // cmd_plot.cpp
-void run_plot(const std::vector<std::string>& args);          // cmd_plot.cpp
-}  // namespace catena::app
+#include "common.hpp"
 
 namespace {
 

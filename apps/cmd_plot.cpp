@@ -6,6 +6,7 @@
 
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
+#include "common.hpp"
 
 namespace catena::app {
 

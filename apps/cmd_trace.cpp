@@ -8,10 +8,7 @@
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "command.hpp"
-
-namespace catena::app {
-std::filesystem::path resolve_robot(const std::string& arg);  // cmd_plot.cpp
-}
+#include "common.hpp"
 
 namespace {
 

@@ -8,10 +8,10 @@
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
+#include "common.hpp"
 
 namespace catena::app {
 
-// A report file, read and checked; bad input is one line (also used by cmd_compare.cpp).
 catena::workspace::Report read_report(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read report " + path);
