@@ -11,6 +11,7 @@
 import argparse
 import json
 import sys
+import textwrap
 
 import matplotlib
 
@@ -50,19 +51,36 @@ def finish(ax, rep, title, out):
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(title, fontsize=9)
+    ax.set_title(wrapped(title), fontsize=9)
     ax.figure.savefig(out, dpi=150, bbox_inches="tight")
 
 
-def margin_panel(ax, mp, key, title):
+def wrapped(title, width=90):
+    # Long titles (the figures say what was proven) would run into the colour bar.
+    return "\n".join(textwrap.wrap(title, width)) if title else title
+
+
+def inside_window(ax, x, y):
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    return x0 <= x <= x1 and y0 <= y <= y1
+
+
+def margin_panel(ax, mp, key, title, zoom=None):
     import numpy as np
 
     z = np.array(mp[key], dtype=float)
     z[z < 0] = np.nan
     x, y, T = np.array(mp["x"]), np.array(mp["y"]), mp["T"]
+    if zoom:
+        zx, zy, zr = zoom
+        ax.set_xlim(zx - zr, zx + zr)
+        ax.set_ylim(zy - zr, zy + zr)
     cs = ax.contourf(x, y, z, levels=20, cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, shrink=0.8, label=f"{key} tension margin [N]")
     finite = z[np.isfinite(z)]
+    missing = int(np.isnan(z).sum())
+    if missing:  # white: the map's -1 (Ipopt found no IK solution there, or the LP is infeasible)
+        ax.plot([], [], "s", color="white", mec="0.5", label=f"white: not computed at {missing} of {z.size} grid points")
     if finite.size and finite.min() <= T <= finite.max():
         ax.contour(x, y, z, levels=[T], colors="red", linewidths=1.5)
         ax.plot([], [], "r-", label=f"margin = T = {T:g} N")
@@ -70,7 +88,8 @@ def margin_panel(ax, mp, key, title):
         ax.plot([], [], " ", label=f"no pose with margin <= T = {T:g} N")
     if key == "sagging":
         m = mp["min"]
-        ax.plot(m["x"], m["y"], "rx", ms=8, label=f"smallest {m['margin']:.1f} N at ({m['x']:.2f}, {m['y']:.2f})")
+        where = "" if inside_window(ax, m["x"], m["y"]) else ", outside this window"
+        ax.plot(m["x"], m["y"], "rx", ms=8, label=f"smallest {m['margin']:.1f} N at ({m['x']:.2f}, {m['y']:.2f}){where}")
     elif finite.size:
         iy, ix = np.unravel_index(np.nanargmin(z), z.shape)
         ax.plot(x[ix], y[iy], "rx", ms=8, label=f"grid minimum {z[iy, ix]:.1f} N at ({x[ix]:.2f}, {y[iy]:.2f})")
@@ -80,8 +99,11 @@ def margin_panel(ax, mp, key, title):
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
+    if zoom:  # contourf and plot widen the limits to the data
+        ax.set_xlim(zx - zr, zx + zr)
+        ax.set_ylim(zy - zr, zy + zr)
     ax.legend(fontsize=7, loc="upper right")
-    ax.set_title(title, fontsize=8)
+    ax.set_title(wrapped(title), fontsize=8)
 
 
 def main():
@@ -96,17 +118,14 @@ def main():
         fig, axs = plt.subplots(1, 2, figsize=(13, 5))
         margin_panel(axs[0], mp, "sagging", "sagging cables (Ipopt min-max, not certified)")
         margin_panel(axs[1], mp, "ideal", "ideal cables (LP)")
-        fig.suptitle(a.title, fontsize=9)
+        fig.suptitle(wrapped(a.title, 140), fontsize=9)
         fig.savefig(out, dpi=150, bbox_inches="tight")
         return
     fig, ax = plt.subplots(figsize=(7, 5.5))
     if a.figure == "margin":
         mp, out = load(a.files[0]), a.files[1]
-        margin_panel(ax, mp, "sagging", a.title)
-        if any(v.startswith("--zoom") for v in sys.argv):  # the map is the whole slice unless asked
-            x, y, r = (float(v) for v in a.zoom.split(","))
-            ax.set_xlim(x - r, x + r)
-            ax.set_ylim(y - r, y + r)
+        zoomed = any(v.startswith("--zoom") for v in sys.argv)  # the map is the whole slice unless asked
+        margin_panel(ax, mp, "sagging", a.title, tuple(float(v) for v in a.zoom.split(",")) if zoomed else None)
         fig.savefig(out, dpi=150, bbox_inches="tight")
         return
     if a.figure in ("fig7", "fig8"):
