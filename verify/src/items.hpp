@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <optional>
@@ -24,11 +25,34 @@
 
 namespace catena::verify::detail {
 
+// The lower tension bound of an ideal cable. It mirrors the tracer's kSlackTension
+// (workspace/src/trace_setup.hpp, private to workspace): an ideal cable's IK degenerates as its
+// tension vanishes, so the ideal tracer bounds the slice by T_j >= 1 N too, reported as
+// {"kind": "slack"}. If the two values ever differ, every slack vertex of an ideal report is
+// refused (tests/verify: the ideal fixtures).
+inline constexpr double kSlackTension = 1.0;  // [N]
+
+// Two Limits are the same constraint when kind, cable and bound agree: in an ideal B-tension
+// slice, "tension" (H_j = T^2) and "slack" (H_j = (1 N)^2) are both LimitKind::tension_b.
+inline bool same_limit(const Limit& a, const Limit& b) {
+  return a.kind == b.kind && a.cable == b.cable && a.value == b.value;
+}
+
+// A constraint that can bound the slice, as the tracer lists them: the report's name of it
+// (tension | slack | length | altitude), its Limit, and the sign that makes sign *
+// limit_residual > 0 strictly inside (-1 for the upper bounds tension and length, +1 for the
+// lower bounds slack and altitude).
+struct SliceConstraint {
+  std::string kind;
+  Limit lim;
+  double inside = -1.0;
+};
+
 struct Context {
   const workspace::Report* report = nullptr;
   CdprModel model;
   double z = 0.0;
-  std::vector<Limit> constraints;  // every constraint of the slice
+  std::vector<SliceConstraint> constraints;  // every constraint of the slice
   VerifyOptions opt;
   RootTestMethod method = RootTestMethod::Krawczyk;
   int mpfr_bits = 0;  // 0: double intervals
@@ -36,16 +60,43 @@ struct Context {
   // The model's Limit of a report's constraint; nullopt for "singular" or unknown cables.
   std::optional<Limit> limit_of(const workspace::Leading& l) const {
     if (l.cable < 1 || l.cable > model.n()) return std::nullopt;
-    for (const Limit& c : constraints) {
-      if (c.cable != l.cable - 1) continue;
-      const bool tension = c.kind == LimitKind::tension_a || c.kind == LimitKind::tension_b;
-      if ((l.kind == "tension" && tension) || (l.kind == "length" && c.kind == LimitKind::length) ||
-          (l.kind == "altitude" && c.kind == LimitKind::altitude))
-        return c;
-    }
+    for (const SliceConstraint& c : constraints)
+      if (c.lim.cable == l.cable - 1 && c.kind == l.kind) return c.lim;
     return std::nullopt;
   }
+  const SliceConstraint* find(const Limit& l) const {
+    for (const SliceConstraint& c : constraints)
+      if (same_limit(c.lim, l)) return &c;
+    return nullptr;
+  }
+  // limit_residual * inside_sign > 0 strictly inside.
+  double inside_sign(const Limit& l) const {
+    if (const SliceConstraint* c = find(l)) return c->inside;
+    return l.kind == LimitKind::altitude ? 1.0 : -1.0;
+  }
+  bool is_slack(const Limit& l) const {
+    const SliceConstraint* c = find(l);
+    return c && c->kind == "slack";
+  }
+  std::string name_of(const Limit& l) const {
+    const std::string j = std::to_string(l.cable + 1);
+    if (is_slack(l)) return "H_" + j + " > (" + fmt(l.value) + " N)^2 (slack)";
+    switch (l.kind) {
+      case LimitKind::tension_b: return "H_" + j + " < T^2";
+      case LimitKind::tension_a: return "T_A" + j + "^2 < T^2";
+      case LimitKind::length: return "L0_" + j + " < L_max";
+      case LimitKind::altitude: return "lowest point of cable " + j + " > h";
+    }
+    return "?";
+  }
   double tol(double v) const { return opt.tolerance * std::fabs(v) + opt.absolute; }
+
+ private:
+  static std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
 };
 
 // Double bounds of both scalars, rounded outward.
@@ -62,20 +113,6 @@ inline ItemResult make_item(const char* kind, int arc, int index) {
   return it;
 }
 
-inline bool same_limit(const Limit& a, const Limit& b) { return a.kind == b.kind && a.cable == b.cable; }
-// limit_residual < 0 inside for tension and length, > 0 for altitude.
-inline double inside_sign(const Limit& l) { return l.kind == LimitKind::altitude ? 1.0 : -1.0; }
-inline std::string name_of(const Limit& l) {
-  const std::string j = std::to_string(l.cable + 1);
-  switch (l.kind) {
-    case LimitKind::tension_b: return "H_" + j + " < T^2";
-    case LimitKind::tension_a: return "T_A" + j + "^2 < T^2";
-    case LimitKind::length: return "L0_" + j + " < L_max";
-    case LimitKind::altitude: return "lowest point of cable " + j + " > h";
-  }
-  return "?";
-}
-
 // "" when every side condition holds strictly over the box q (3n intervals); else the reason.
 // `skip` are the item's leading constraints; `monotone`, when set, may prove one failing
 // constraint instead (the arc piece at an end-point).
@@ -89,14 +126,15 @@ std::string side_conditions(const Context& ctx, const I* q, const std::vector<Li
                  ? "side condition violated: Fx_" + std::to_string(i + 1) + " <= 0"
                  : "side condition undecided: Fx_" + std::to_string(i + 1) + " > 0";
   }
-  for (const Limit& c : ctx.constraints) {
+  for (const SliceConstraint& sc : ctx.constraints) {
+    const Limit& c = sc.lim;
     bool skipped = false;
     for (const Limit& s : skip) skipped = skipped || same_limit(s, c);
     if (skipped) continue;
-    const I r = ctx.model.limit_residual(c, q) * I(inside_sign(c));  // > 0 inside
+    const I r = ctx.model.limit_residual(c, q) * I(sc.inside);  // > 0 inside
     if (lo_of(r) > 0.0) continue;
     if (monotone && monotone(c)) continue;
-    return (hi_of(r) < 0.0 ? "side condition violated: " : "side condition undecided: ") + name_of(c);
+    return (hi_of(r) < 0.0 ? "side condition violated: " : "side condition undecided: ") + ctx.name_of(c);
   }
   return "";
 }

@@ -530,7 +530,7 @@ struct Runner {
           qd[j] = D1(t.hull[j]);
           qd[j].v[0] = t.derivative[j];
         }
-        const I d = ctx.model.limit_residual(c, qd.data()).v[0] * I(inside_sign(c));  // d margin / d s
+        const I d = ctx.model.limit_residual(c, qd.data()).v[0] * I(ctx.inside_sign(c));  // d margin / d s
         // margin = 0 at the end-point, > 0 inside: decreasing towards the high end, increasing
         // away from the low end.
         return at_h ? hi_of(d) < 0.0 : lo_of(d) > 0.0;
@@ -637,8 +637,8 @@ struct Runner {
     }
     std::vector<int> cables;
     for (const Limit& l : info.limits) {
-      if (l.kind != LimitKind::tension_a && l.kind != LimitKind::tension_b) {
-        it.reason = "border: the outer-border test needs three tension constraints";
+      if ((l.kind != LimitKind::tension_a && l.kind != LimitKind::tension_b) || ctx.is_slack(l)) {
+        it.reason = "border: the outer-border test needs three tension constraints (not slack, length or altitude)";
         return it;
       }
       cables.push_back(l.cable);

@@ -76,12 +76,21 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
   ctx.mpfr_bits = options.precision == 53 ? 0 : options.precision;
   const workspace::Slice& s = report.slice;
   const int n = ctx.model.n();
+  // The constraints of the tracer's border_constraints (workspace/src/trace_setup.hpp), in its
+  // order: tension; slack for ideal cables (always at B: an ideal cable's tension is the same
+  // along it); length; altitude.
+  const bool ideal = s.model == "ideal";
+  if (ideal && s.T == detail::kSlackTension)
+    throw InputError("report: an ideal slice with T = 1 N has its tension bound at the slack bound");
   for (int j = 0; j < n; ++j)
-    ctx.constraints.push_back({s.tension == "A" ? LimitKind::tension_a : LimitKind::tension_b, j, s.T});
+    ctx.constraints.push_back({"tension", {s.tension == "A" ? LimitKind::tension_a : LimitKind::tension_b, j, s.T}, -1.0});
+  if (ideal)
+    for (int j = 0; j < n; ++j)
+      ctx.constraints.push_back({"slack", {LimitKind::tension_b, j, detail::kSlackTension}, 1.0});
   if (s.L_max > 0.0)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({LimitKind::length, j, s.L_max});
+    for (int j = 0; j < n; ++j) ctx.constraints.push_back({"length", {LimitKind::length, j, s.L_max}, -1.0});
   if (s.has_h)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({LimitKind::altitude, j, s.h});
+    for (int j = 0; j < n; ++j) ctx.constraints.push_back({"altitude", {LimitKind::altitude, j, s.h}, 1.0});
 
   VerificationResult res;
   res.precision = options.precision;
