@@ -106,6 +106,8 @@ class Lister {
   Report& rep_;
   RedundantCrossingStats st_;
   std::vector<U> found_;  // refined crossings listed so far
+  std::vector<std::string> unsolved_;  // the intersections left undecided
+  std::vector<std::string> joined_;    // refined to one solution on both arcs
 };
 
 // Kantorovich on the crossing system with balanced rows (the same zeros), and the two solutions
@@ -152,16 +154,26 @@ void Lister<n>::examine(const ArcData& A, const ArcData& B, const PolylineHit& h
   std::copy(qb.begin(), qb.end(), u.begin() + Q);
   u[Sys::X] = h.p[0];
   u[Sys::Y] = h.p[1];
-  const U guess = u;
   NewtonOptions no;
   no.damped = true;
   no.max_iterations = 50;
   const NewtonResult nr = newton(sys, u, no);
   const P2 p{u[Sys::X], u[Sys::Y]};
-  bool solved = nr.converged && q_distance(u.data(), u.data() + Q, Q) >= kSameSolution;
+  if (nr.converged && q_distance(u.data(), u.data() + Q, Q) < kSameSolution) {
+    // Newton joined both solutions: a border point of both triplets (an end-point), not a
+    // crossing of different solutions.
+    ++st_.same_solution;
+    ++st_.joined;
+    std::ostringstream os;
+    os.precision(6);
+    os << "arcs " << A.arc->id << " x " << B.arc->id << " at (" << u[Sys::X] << ", " << u[Sys::Y] << ")";
+    joined_.push_back(os.str());
+    return;
+  }
+  bool solved = nr.converged;
   if (solved) {
     // A zero of the system that is not on both traced arcs (another sheet, or beyond an arc's
-    // end) is not a crossing of these arcs: the intersection stays unexplained (listed unsolved).
+    // end) is not a crossing of these arcs: the intersection stays undecided.
     const bool on_a = off_arc(A, p, u.data()) < kOnArcQ && inside_except(u.data(), A.lead);
     const bool on_b = off_arc(B, p, u.data() + Q) < kOnArcQ && inside_except(u.data() + Q, B.lead);
     if (!(on_a && on_b)) {
@@ -169,7 +181,20 @@ void Lister<n>::examine(const ArcData& A, const ArcData& B, const PolylineHit& h
       solved = false;
     }
   }
-  if (solved && duplicate(u)) {
+  std::ostringstream os;
+  os.precision(6);
+  if (!solved) {
+    // Undecided: no crossing of these arcs was found near the intersection of their chords. Near-
+    // parallel arcs closer than the chords' error (COGIRO: arcs 0.3 to 1 mm apart over metres)
+    // cross as polylines where the curves do not. Not listed as a crossing (it has no solution
+    // to prove), said in the notes.
+    ++st_.unsolved;
+    os << "arcs " << A.arc->id << " x " << B.arc->id << " at (" << h.p[0] << ", " << h.p[1] << ")";
+    unsolved_.push_back(os.str());
+    say(os.str() + ": polylines cross, no crossing of the arcs found (undecided)");
+    return;
+  }
+  if (duplicate(u)) {
     ++st_.duplicates;
     return;
   }
@@ -177,25 +202,18 @@ void Lister<n>::examine(const ArcData& A, const ArcData& B, const PolylineHit& h
   cr.id = int(rep_.crossings.size());
   cr.arcs = {A.arc->id, B.arc->id};
   cr.branches = {A.arc->branch, B.arc->branch};
-  cr.solved = solved;
-  const U& w = solved ? u : guess;
-  cr.x = w[Sys::X];
-  cr.y = w[Sys::Y];
-  cr.q = {std::vector<double>(w.begin(), w.begin() + Q), std::vector<double>(w.begin() + Q, w.begin() + 2 * Q)};
-  if (solved) {
-    ++st_.solved;
-    found_.push_back(u);
-    if (opt_.certify && certify(sys, u)) {
-      cr.certified = true;
-      ++st_.certified;
-    }
-  } else {
-    ++st_.unsolved;
+  cr.solved = true;
+  cr.x = p[0];
+  cr.y = p[1];
+  cr.q = {std::vector<double>(u.begin(), u.begin() + Q), std::vector<double>(u.begin() + Q, u.begin() + 2 * Q)};
+  ++st_.solved;
+  found_.push_back(u);
+  if (opt_.certify && certify(sys, u)) {
+    cr.certified = true;
+    ++st_.certified;
   }
-  std::ostringstream os;
-  os.precision(6);
   os << "arcs " << A.arc->id << " x " << B.arc->id << " at (" << cr.x << ", " << cr.y << ")"
-     << (cr.certified ? " certified" : solved ? " solved, not certified" : " not solved");
+     << (cr.certified ? " certified" : " solved, not certified");
   say(os.str());
   rep_.crossings.push_back(std::move(cr));
   ++st_.listed;
@@ -241,14 +259,35 @@ RedundantCrossingStats Lister<n>::run() {
   rep_.counts["crossings_certified"] = certified;
   rep_.counts["crossing_hits"] = st_.hits;
   rep_.timings["crossings"] = st_.seconds;
+  rep_.counts["crossing_hits_undecided"] = st_.unsolved;
   std::ostringstream os;
   os << "crossings (n > 6): " << st_.hits << " intersections of arc polylines; " << st_.same_solution
-     << " with the same IK solution on both arcs (end-points, split vertices), not crossings; the others refined on "
-        "the crossing system (" << Sys::N << " x " << Sys::N << ", x and y free): " << st_.listed << " listed, "
-     << st_.certified << " certified by Kantorovich, " << st_.solved - st_.certified << " solved but not certified, "
-     << st_.unsolved << " not solved (" << st_.off_arcs << " of them refined off the arcs), " << st_.duplicates
-     << " refined to a crossing already listed; no probes";
-  if (st_.skipped_arcs > 0) os << "; " << st_.skipped_arcs << " arcs without " << K << " leading constraints skipped";
+     << " with the same IK solution on both arcs (end-points, split vertices): not crossings; the others refined on "
+        "the crossing system (" << Sys::N << " x " << Sys::N << ", x and y free): " << st_.listed << " crossings listed, "
+     << st_.certified << " certified by Kantorovich, " << st_.solved - st_.certified << " solved but not certified; "
+     << st_.duplicates << " refined to a crossing already listed; no probes";
+  if (st_.skipped_arcs > 0)
+    os << "; " << st_.skipped_arcs << " arcs skipped (fewer than two vertices, or not " << K
+       << " leading constraints of the slice)";
+  rep_.notes.push_back(os.str());
+  if (!joined_.empty()) {
+    std::ostringstream j;
+    j << "crossings (n > 6): " << joined_.size()
+      << " intersections of arc polylines refined to one IK solution on both arcs (a border point of both "
+         "triplets, an end-point), not crossings: ";
+    for (std::size_t k = 0; k < joined_.size(); ++k) j << (k ? ", " : "") << joined_[k];
+    rep_.notes.push_back(j.str());
+  }
+  if (!unsolved_.empty()) {
+    std::ostringstream u;
+    u << "crossings (n > 6): " << unsolved_.size()
+      << " intersections of arc polylines undecided, not listed as crossings: Newton on the crossing system found no "
+         "crossing of both arcs near them (near-parallel arcs closer than the error of their chords cross as "
+         "polylines where the curves need not; "
+      << st_.off_arcs << " converged to a zero off the traced arcs): ";
+    for (std::size_t k = 0; k < unsolved_.size(); ++k) u << (k ? ", " : "") << unsolved_[k];
+    rep_.notes.push_back(u.str());
+  }
   rep_.notes.push_back(os.str());
   return st_;
 }

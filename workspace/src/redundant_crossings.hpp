@@ -14,8 +14,10 @@
 // Kantorovich test (rows balanced as the tracer's vertices are); the result is appended to
 // rep.crossings. Intersections where both arcs carry the same IK solution (shared end-points, the
 // vertex where an arc was split, a point where two triplets share a border point) are not
-// crossings of different solutions and are not listed; intersections whose refinement fails are
-// listed unsolved, not dropped.
+// crossings of different solutions and are not listed. Intersections whose refinement finds no
+// crossing on both arcs are undecided: not listed as crossings (there is no solution to prove),
+// but named in the notes and counted (counts["crossing_hits_undecided"]). On COGIRO they are
+// the chords of near-parallel arcs a fraction of a millimetre apart.
 #pragma once
 
 #include <array>
@@ -86,19 +88,21 @@ struct RedundantCrossingOptions {
 struct RedundantCrossingStats {
   long hits = 0;            // intersections of two polylines (or of one with itself)
   long same_solution = 0;   // both arcs with the same IK solution there: not a crossing
+  long joined = 0;          // ... of which Newton joined the two solutions (named in the notes)
   long listed = 0;          // appended to rep.crossings
   long solved = 0, certified = 0;
-  long unsolved = 0;        // Newton did not converge to a crossing on both arcs: listed unsolved
+  long unsolved = 0;        // no crossing on both arcs found: undecided, in the notes
   long duplicates = 0;      // refined to a crossing already listed
   long off_arcs = 0;        // refined to a zero of the system that is not on both arcs' traced parts
-  long skipped_arcs = 0;    // arcs without n - 5 constraints of the slice (singular, stationary pieces)
+  long skipped_arcs = 0;    // arcs with < 2 vertices or without n - 5 constraints of the slice
   long tests = 0;           // Kantorovich tests
   double seconds = 0.0;
 };
 
 // Lists the crossings of the arcs of `rep` (n = 7 or 8 cables: model.n()), appends them to
 // rep.crossings (ids continue rep.crossings), sets rep.counts["crossings"],
-// counts["crossings_certified"], counts["crossing_hits"], timings["crossings"] and adds a note.
+// counts["crossings_certified"], counts["crossing_hits"], counts["crossing_hits_undecided"],
+// timings["crossings"] and adds notes (the figures; the undecided intersections by name).
 // `cons` are the slice's constraints (border_constraints): an arc's `leading` names them.
 // Throws std::invalid_argument for another cable count.
 RedundantCrossingStats list_redundant_crossings(const CdprModel& model, const std::vector<Constraint>& cons,
