@@ -144,6 +144,10 @@ TEST(CrossingsN8, TheInteriorIsCrissCrossed) {
   EXPECT_EQ(l.st.certified, l.st.listed);
   EXPECT_GT(l.st.tests, 0);
   EXPECT_GE(l.rep.timings.at("crossings"), 0.0);
+  // One note with the figures (and one per list of intersections that are not crossings).
+  long summaries = 0;
+  for (const std::string& s : l.rep.notes) summaries += s.find("intersections of arc polylines;") != std::string::npos;
+  EXPECT_EQ(summaries, 1);
   for (std::size_t k = 0; k < l.rep.crossings.size(); ++k) {
     const Crossing& c = l.rep.crossings[k];
     EXPECT_EQ(c.id, int(k));

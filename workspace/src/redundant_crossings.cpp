@@ -288,7 +288,6 @@ RedundantCrossingStats Lister<n>::run() {
     for (std::size_t k = 0; k < unsolved_.size(); ++k) u << (k ? ", " : "") << unsolved_[k];
     rep_.notes.push_back(u.str());
   }
-  rep_.notes.push_back(os.str());
   return st_;
 }
 
