@@ -15,6 +15,7 @@ add_library(catena_workspace STATIC
   src/trace_regions.cpp
   src/redundant_tracer.cpp
   src/redundant_classify.cpp
+  src/redundant_kkt.cpp
   src/redundant_crossings.cpp
 )
 add_library(catena::workspace ALIAS catena_workspace)

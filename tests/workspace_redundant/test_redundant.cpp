@@ -4,6 +4,7 @@
 // border systems, the tension margin by Ipopt at random points, and a point-wise linear program.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -168,8 +169,11 @@ TEST(RedundantTrace, FindsFourBorderPointsAndClosedArcs) {
   EXPECT_EQ(rep.counts.at("extremal_poses"), 4);
   ASSERT_GE(rep.arcs.size(), 4u);
   for (const Arc& a : rep.arcs) {
-    EXPECT_EQ(a.leading.size(), 3u) << "arc " << a.id;
-    for (const Vertex& v : a.vertices) EXPECT_EQ(v.q.size(), 24u);
+    // Arcs of three cables (q: 24 unknowns) and stationary pieces of 2 or 1 (q, mu, lambdas).
+    ASSERT_GE(a.leading.size(), 1u) << "arc " << a.id;
+    ASSERT_LE(a.leading.size(), 3u) << "arc " << a.id;
+    const std::size_t qn = a.leading.size() == 3 ? 24u : 24u + 22u + a.leading.size() - 1u;
+    for (const Vertex& v : a.vertices) EXPECT_EQ(v.q.size(), qn);
   }
   EXPECT_GT(rep.union_area, 1.0);
   // The hull: arcs between a face inside and the unbounded face (outer, or mixed where more than
@@ -183,7 +187,7 @@ TEST(RedundantTrace, BorderVerticesSatisfyTheirEquations) {
   const CdprModel m(calibrated());
   long checked = 0;
   for (const Arc& a : rep.arcs)
-    for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+    for (std::size_t k = 0; k < a.vertices.size() && a.leading.size() == 3; ++k) {
       const Vertex& v = a.vertices[k];
       const bool bound_end = (k + 1 == a.vertices.size() && a.stop_forward == "bound") ||
                              (k == 0 && a.stop_backward == "bound");
@@ -213,9 +217,8 @@ TEST(RedundantTrace, InsidePointsHaveMarginBelowTOutsidePointsAbove) {
   for (int it = 0; it < 400 && (inside < 15 || outside < 15); ++it) {
     const double x = ux(rng), y = uy(rng);
     const bool in = in_workspace(rep, x, y);
-    // Too close to the border to tell. Outside, the traced hull misses a sliver of the workspace
-    // (margin 454 N < T at (-4.51, 2.27), about 0.2 m beyond it): outside points keep 0.3 m off.
-    if (distance_to_arcs(rep, x, y) < (in ? 0.05 : 0.3)) continue;
+    // Too close to the border to tell (the float trace's chords, Ipopt's tolerance).
+    if (distance_to_arcs(rep, x, y) < 0.02) continue;
     if ((in && inside >= 15) || (!in && outside >= 15)) continue;
     const double t = margin(m, x, y, rep.slice.z);
     if (in) {
@@ -228,6 +231,88 @@ TEST(RedundantTrace, InsidePointsHaveMarginBelowTOutsidePointsAbove) {
   }
   EXPECT_EQ(inside, 15);
   EXPECT_EQ(outside, 15);
+  // Issue 7: margin 453.79 N < T with cables 3 and 4 active, beyond the arcs of three cables;
+  // the stationary pieces put it inside.
+  EXPECT_TRUE(in_workspace(rep, -4.51, 2.27));
+  EXPECT_LT(margin(m, -4.51, 2.27, rep.slice.z), rep.slice.T);
+}
+
+// The residuals of a stationary piece's vertex, computed without robots/kkt_systems.hpp: the IK
+// residuals, H_j = T^2 for its k cables, and sum_j lambda_j grad_q (H_j / T^2) + J_q^T mu = 0 with
+// J_q from IkSystem<8> (the dual type over all 24 unknowns) and grad H_j written out.
+struct PieceCheck {
+  double ik = 0.0, leading = 0.0, stationarity = 0.0, max_other = 0.0;
+  std::vector<double> lambda;
+};
+
+PieceCheck check_piece_vertex(const CdprModel& m, const Arc& a, const Vertex& v, double z, double T) {
+  PieceCheck c;
+  const int k = int(a.leading.size());
+  EXPECT_EQ(v.q.size(), std::size_t(24 + 22 + k - 1));
+  std::array<double, 24> q;
+  std::copy(v.q.begin(), v.q.begin() + 24, q.begin());
+  const IkSystem<8> ik(m, Eigen::Vector3d(v.x, v.y, z));
+  Eigen::Matrix<double, 22, 1> f;
+  Eigen::Matrix<double, 22, 24> J;
+  evaluate_with_jacobian(ik, q, f, J);
+  c.ik = f.lpNorm<Eigen::Infinity>();
+  Eigen::Map<const Eigen::Matrix<double, 22, 1>> mu(v.q.data() + 24);
+  double first = 1.0;
+  for (int j = 1; j < k; ++j) first -= v.q[24 + 22 + j - 1];
+  c.lambda.push_back(first);
+  for (int j = 1; j < k; ++j) c.lambda.push_back(v.q[24 + 22 + j - 1]);
+  Eigen::Matrix<double, 24, 1> st = J.transpose() * mu;
+  std::vector<int> lead;
+  for (int j = 0; j < k; ++j) {
+    const int i = a.leading[j].cable - 1;
+    lead.push_back(i);
+    c.leading = std::max(c.leading, std::fabs((q[3 * i] * q[3 * i] + q[3 * i + 1] * q[3 * i + 1]) / (T * T) - 1.0));
+    st(3 * i) += c.lambda[j] * 2.0 * q[3 * i] / (T * T);
+    st(3 * i + 1) += c.lambda[j] * 2.0 * q[3 * i + 1] / (T * T);
+  }
+  c.stationarity = T * st.lpNorm<Eigen::Infinity>();  // in the units of grad (H / T^2) times T
+  for (int i = 0; i < 8; ++i)
+    if (std::find(lead.begin(), lead.end(), i) == lead.end())
+      c.max_other = std::max(c.max_other, std::hypot(q[3 * i], q[3 * i + 1]));
+  return c;
+}
+
+TEST(RedundantTrace, StationaryPiecesSatisfyTheirKktSystems) {
+  const Report& rep = sagging();
+  const CdprModel m(calibrated());
+  long pieces = 0, checked = 0, margins = 0;
+  for (const Arc& a : rep.arcs) {
+    if (a.leading.size() >= 3) continue;
+    ++pieces;
+    EXPECT_GE(a.leading.size(), 1u);
+    for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+      const Vertex& v = a.vertices[k];
+      const PieceCheck c = check_piece_vertex(m, a, v, rep.slice.z, rep.slice.T);
+      EXPECT_LE(c.ik, 1e-9) << "piece " << a.id << " vertex " << k;
+      EXPECT_LE(c.leading, 1e-9) << "piece " << a.id << " vertex " << k;
+      EXPECT_LE(c.stationarity, 1e-7) << "piece " << a.id << " vertex " << k;
+      // The other cables at most at T (an event vertex has one at T), every multiplier positive
+      // (an event vertex may have one at 0).
+      const bool end = k == 0 || k + 1 == a.vertices.size();
+      EXPECT_LE(c.max_other, rep.slice.T * (1.0 + (end ? 1e-9 : 0.0))) << "piece " << a.id << " vertex " << k;
+      for (double l : c.lambda) {
+        if (end)
+          EXPECT_GE(l, -1e-9) << "piece " << a.id << " vertex " << k;
+        else
+          EXPECT_GT(l, 0.0) << "piece " << a.id << " vertex " << k;
+      }
+      ++checked;
+      // On the outer border the margin (Ipopt, from its own start) is T there.
+      if (a.border == "outer" && k % 7 == 3 && margins < 12) {
+        EXPECT_NEAR(margin(m, v.x, v.y, rep.slice.z), rep.slice.T, 1e-3 * rep.slice.T)
+            << "piece " << a.id << " vertex " << k << " at (" << v.x << ", " << v.y << ")";
+        ++margins;
+      }
+    }
+  }
+  EXPECT_GT(pieces, 2);
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(margins, 3);
 }
 
 TEST(RedundantTrace, IdealBorderAgreesWithPointwiseLinearProgram) {

@@ -1,5 +1,6 @@
 #include "redundant_classify.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -29,6 +30,102 @@ EdgeKey edge_key(const P2& a, const P2& b, double snap) {
   return {std::get<0>(u), std::get<1>(u), std::get<0>(w), std::get<1>(w)};
 }
 
+// A stationary piece traced from both of its ends (one stopped short of the event that linked
+// the other) lies twice in the arrangement: overlapping polylines make slivers without interior
+// points. The copy whose vertices mostly lie on another piece of the same cables, and which has fewer
+// vertices (or the later one), is left out of the arrangement (it stays in the report, role
+// "none").
+void drop_repeated_pieces(const Report& rep, std::vector<Polyline>& curves) {
+  auto cables = [&](const Arc& a) {
+    std::vector<int> c;
+    for (const Leading& l : a.leading) c.push_back(l.cable);
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  // Most of p on q (a copy that stopped past the event may overshoot q's end by a step).
+  auto on = [&](const Polyline& p, const Polyline& q) {
+    std::size_t hits = 0;
+    for (const P2& v : p) {
+      double d = INFINITY;
+      for (std::size_t k = 0; k + 1 < q.size(); ++k) d = std::min(d, distance_to_segment(v, q[k], q[k + 1]));
+      hits += d < 1e-3;
+    }
+    return hits >= 3 && double(hits) >= 0.6 * double(p.size());
+  };
+  for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
+    if (int(rep.arcs[a].leading.size()) >= rep.cables - 5 || curves[a].size() < 2) continue;
+    for (std::size_t b = 0; b < rep.arcs.size(); ++b) {
+      if (b == a || rep.arcs[b].leading.size() != rep.arcs[a].leading.size() || curves[b].size() < 2) continue;
+      if (cables(rep.arcs[a]) != cables(rep.arcs[b]) || !on(curves[a], curves[b])) continue;
+      if (curves[a].size() < curves[b].size() || (curves[a].size() == curves[b].size() && a > b)) {
+        curves[a].clear();
+        break;
+      }
+    }
+  }
+}
+
+// A stationary piece (fewer than n - 5 leading cables) starts or ends on another arc at a
+// refined event point, which lies on that arc's curve but not on its polyline (off by the chord's
+// sagitta, and the two curves are tangent there: the border is C1). Insert the end into the
+// other polyline, so that the arrangement connects them exactly.
+void snap_piece_ends(const Report& rep, std::vector<Polyline>& curves) {
+  struct Insert {
+    int curve, segment;
+    double t;
+    P2 p;
+  };
+  auto cables = [&](const Arc& a) {
+    std::vector<int> c;
+    for (const Leading& l : a.leading) c.push_back(l.cable);
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  std::vector<Insert> ins;
+  for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
+    if (int(rep.arcs[a].leading.size()) >= rep.cables - 5 || curves[a].size() < 2) continue;
+    const std::vector<int> mine = cables(rep.arcs[a]);
+    for (const P2& p : {curves[a].front(), curves[a].back()}) {
+      double best = INFINITY;
+      Insert bi{-1, -1, 0.0, p};
+      bool shared = false;
+      for (std::size_t c = 0; c < curves.size() && !shared; ++c) {
+        if (c == a) continue;
+        // The curve it meets has its cables and one more (a chord's sagitta away, up to a few mm
+        // with --float steps); a vertex shared exactly (the next piece) needs nothing.
+        const std::vector<int> theirs = cables(rep.arcs[c]);
+        const bool superset = theirs.size() == mine.size() + 1 &&
+                              std::includes(theirs.begin(), theirs.end(), mine.begin(), mine.end());
+        const Polyline& q = curves[c];
+        for (std::size_t k = 0; k < q.size(); ++k) {
+          if (std::hypot(q[k][0] - p[0], q[k][1] - p[1]) < 1e-12) shared = true;
+          if (k + 1 >= q.size() || !superset) continue;
+          const double d = distance_to_segment(p, q[k], q[k + 1]);
+          if (d < best) {
+            const double dx = q[k + 1][0] - q[k][0], dy = q[k + 1][1] - q[k][1], l2 = dx * dx + dy * dy;
+            best = d;
+            bi = {int(c), int(k), l2 > 0 ? ((p[0] - q[k][0]) * dx + (p[1] - q[k][1]) * dy) / l2 : 0.0, p};
+          }
+        }
+      }
+      if (!shared && bi.curve >= 0 && best < 1e-2) ins.push_back(bi);
+    }
+  }
+  std::sort(ins.begin(), ins.end(), [](const Insert& u, const Insert& v) {
+    return std::tie(u.curve, u.segment, u.t) > std::tie(v.curve, v.segment, v.t);  // from the back
+  });
+  for (const Insert& i : ins) {
+    Polyline& q = curves[i.curve];
+    if (i.t <= 0.0) {
+      q.insert(q.begin() + i.segment, i.p);  // before the segment's first point
+    } else if (i.t >= 1.0) {
+      q.insert(q.begin() + i.segment + 2, i.p);
+    } else {
+      q.insert(q.begin() + i.segment + 1, i.p);
+    }
+  }
+}
+
 }  // namespace
 
 ClassifyOutput classify_arcs(const ClassifyInput& in, Report& rep) {
@@ -50,6 +147,8 @@ ClassifyOutput classify_arcs(const ClassifyInput& in, Report& rep) {
     if (a.stop_backward == "bound" || a.stop_backward == "singular") extend(false);
     curves.push_back(p);
   }
+  drop_repeated_pieces(rep, curves);
+  snap_piece_ends(rep, curves);
   const double snap = 1e-7;
   const std::vector<Face> faces = arrangement_faces(curves, snap);
   out.faces = long(faces.size());

@@ -18,6 +18,7 @@
 #include "catena/workspace/redundant.hpp"
 #include "catena/workspace/step.hpp"
 #include "redundant_classify.hpp"
+#include "redundant_kkt.hpp"
 #include "trace_setup.hpp"
 #include "redundant_systems.hpp"
 
@@ -1126,6 +1127,21 @@ Report RedundantTracer<n>::run() {
   t0 = Clock::now();
   split_by_kkt();
   rep_.timings["kkt_split"] = seconds_since(t0);
+  // The border beyond the split points: pieces with fewer cables at T (redundant_kkt.hpp).
+  t0 = Clock::now();
+  if (opt_.ideal) {
+    rep_.notes.push_back("ideal cables: no stationary pieces (the border of the ideal-cable LP is made of vertices with "
+                         "n - 5 cables at a bound)");
+  } else {
+    detail::StationaryInput in;
+    in.model = &model_;
+    in.cons = &cons_;
+    in.opt = &opt_;
+    in.say = opt_.progress;
+    detail::trace_stationary_pieces<n>(in, rep_, arc_leading_, kkt_);
+  }
+  rep_.timings["stationary"] = seconds_since(t0);
+  t0 = Clock::now();
   if (opt_.regions) classify();
   rep_.timings["regions"] = seconds_since(t0);
   rep_.timings["total"] = seconds_since(t_all);
