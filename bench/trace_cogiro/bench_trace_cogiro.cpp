@@ -47,7 +47,7 @@ int main() {
     std::fprintf(stderr, "CATENA_BENCH_RUNS: no run given (sagging1, sagging2, ideal)\n");
     return 2;
   }
-  const std::vector<std::string> stages{"extremal", "continuation", "completion", "regions", "total"};
+  const std::vector<std::string> stages{"extremal", "continuation", "completion", "stationary", "regions", "total"};
   std::printf("COGIRO-calibrated, z = 2 m, T = 470 N\n%-24s", "stage [s]");
   for (const auto& s : stages) std::printf("%13s", s.c_str());
   std::printf("%6s%6s%10s%10s%13s%9s%8s\n", "arcs", "ends", "vertices", "ms/vert", "Kantorovich", "area", "ratio");
@@ -65,6 +65,21 @@ int main() {
     std::printf("%-24s%13ld%13ld%13ld%15.3f\n", run.name.c_str(), run.rep.counts["kantorovich_tests_extremal"],
                 run.rep.counts["kantorovich_tests_continuation"], run.rep.counts["kantorovich_tests_completion"],
                 run.rep.timings["kkt_split"]);
+  std::printf("%-24s%10s%10s%10s%10s%10s%10s%10s\n", "stationary pieces", "pieces", "2 cables", "1 cable", "vertices",
+              "proven", "splits", "unlinked");
+  for (auto& run : runs)
+    std::printf("%-24s%10ld%10ld%10ld%10ld%10ld%10ld%10ld\n", run.name.c_str(), run.rep.counts["stationary_pieces"],
+                run.rep.counts["stationary_pieces_2"], run.rep.counts["stationary_pieces_1"],
+                run.rep.counts["stationary_vertices"], run.rep.counts["stationary_certified_vertices"],
+                run.rep.counts["stationary_split_points"], run.rep.counts["stationary_unlinked"]);
+  // CATENA_BENCH_JSON=path: the first run's report, to look at (catena figures / plots).
+  if (const char* out = std::getenv("CATENA_BENCH_JSON")) {
+    if (std::FILE* f = std::fopen(out, "w")) {
+      const std::string text = workspace::to_json_text(runs[0].rep);
+      std::fwrite(text.data(), 1, text.size(), f);
+      std::fclose(f);
+    }
+  }
   if (which.find(",sagging1,") == std::string::npos) return 0;
   try {
     o.ideal = false;
