@@ -2,6 +2,7 @@ if(TARGET catena::verify)
   catena_test(test_verify SOURCES test_verify.cpp LIBS catena::verify)
   catena_test(test_verify_8 SOURCES test_verify_8.cpp LIBS catena::verify)
   catena_test(test_verify_ideal SOURCES test_verify_ideal.cpp LIBS catena::verify)
+  catena_test(test_verify_stationary SOURCES test_verify_stationary.cpp LIBS catena::verify)
   # The command: exit codes (2: bad input) and output.
   if(TARGET catena)
     set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/mc_z2_subset.json)

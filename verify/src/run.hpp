@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "catena/robots/kkt_systems.hpp"
 #include "items.hpp"
 
 namespace catena::verify::detail {
@@ -32,11 +33,19 @@ struct Runner {
   };
   std::vector<std::vector<VertexState>> vstate;
 
+  // Stationary pieces (n > 6): k < n - 5 leading constraints, the curve of KktFamily<n, k>.
+  static constexpr int kK2 = n >= 8 ? 2 : 1;
+  using Stat1 = KktFamily<n, 1>;
+  using Stat2 = KktFamily<n, kK2>;
+
   struct ArcInfo {
     bool singular = false;
-    std::vector<Limit> limits;  // the arc's leading constraints (n - 5)
+    int stationary = 0;  // n > 6: k < n - 5 leading constraints (0: an arc of n - 5)
+    std::vector<Limit> limits;  // the arc's leading constraints (n - 5, or k)
     ArcFam arc;
     SingularFamily sing;
+    Stat1 st1;
+    Stat2 st2;
     std::string bad;  // why the arc cannot be verified at all
   };
   std::vector<ArcInfo> arcs;
@@ -70,12 +79,15 @@ struct Runner {
       for (int k = 0; k < kQ; ++k) info.sing.c[k] = v.q[kQ + k] / s;
       return info;
     }
-    if (a.leading.size() != std::size_t(kLead)) {
+    const int lead = int(a.leading.size());
+    const bool stationary = n > 6 && lead >= 1 && lead < kLead && (lead == 1 || lead == kK2);
+    if (lead != kLead && !stationary) {
       info.bad = "arc has " + std::to_string(a.leading.size()) + " leading constraints (" + std::to_string(n) +
-                 " cables: " + std::to_string(kLead) + ")";
+                 " cables: " + std::to_string(kLead) + ", or fewer for a stationary piece)";
       return info;
     }
-    for (int j = 0; j < kLead; ++j) {
+    if (stationary) info.stationary = lead;
+    for (int j = 0; j < lead; ++j) {
       const auto lim = ctx.limit_of(a.leading[j]);
       if (!lim) {
         info.bad = "leading constraint " + a.leading[j].kind + " " + std::to_string(a.leading[j].cable) +
@@ -88,7 +100,22 @@ struct Runner {
           return info;
         }
       info.limits.push_back(*lim);
-      info.arc.limits[j] = *lim;
+      if (!stationary) info.arc.limits[j] = *lim;
+    }
+    if (stationary) {
+      info.st1.model = info.st2.model = &ctx.model;
+      info.st1.z = info.st2.z = ctx.z;
+      info.st1.scale = info.st2.scale = rep.slice.T;
+      for (int j = 0; j < lead; ++j) {
+        const double sg = -ctx.inside_sign(info.limits[j]);  // v_j = sg * residual <= 0 inside
+        if (lead == 1) {
+          info.st1.limits[0] = info.limits[0];
+          info.st1.sign[0] = sg;
+        } else {
+          info.st2.limits[j] = info.limits[j];
+          info.st2.sign[j] = sg;
+        }
+      }
     }
     return info;
   }
@@ -173,6 +200,14 @@ struct Runner {
       finish_point(it, pb, {}, st, w);
       return it;
     }
+    if constexpr (n > 6)
+      if (info.stationary) {
+        if (info.stationary == 1)
+          stationary_vertex(info.st1, v, it, st, info.limits);
+        else
+          stationary_vertex(info.st2, v, it, st, info.limits);
+        return it;
+      }
     std::array<double, ArcFam::N> w;
     if (v.q.size() < std::size_t(kQ)) {
       it.reason = "no unique solution: vertex has fewer than " + std::to_string(kQ) + " IK unknowns";
@@ -201,6 +236,38 @@ struct Runner {
     const auto pb = certify_point<I, ArcFam::N>(ctx, sys, w, fix_x ? ArcFam::X : ArcFam::Y, kQ);
     finish_point(it, pb, info.limits, st, w);
     return it;
+  }
+
+  // A vertex of a stationary piece: q = (q[3n], mu[2n + 6], lambda[k - 1]) as reported, the
+  // family KktFamily<n, k> with the pose coordinate along which the tangent is larger fixed.
+  template <class Fam>
+  void stationary_vertex(const Fam& fam, const workspace::Vertex& v, ItemResult& it, VertexState& st,
+                         const std::vector<Limit>& lim) {
+    constexpr int NU = Fam::N;
+    if (v.q.size() != std::size_t(NU - 2)) {
+      it.reason = "no unique solution: a vertex of a stationary piece needs q, mu and lambda (" +
+                  std::to_string(NU - 2) + " numbers, not " + std::to_string(v.q.size()) + ")";
+      return;
+    }
+    std::array<double, NU> w;
+    std::copy(v.q.begin(), v.q.begin() + Fam::Q, w.begin());
+    w[Fam::X] = v.x;
+    w[Fam::Y] = v.y;
+    std::copy(v.q.begin() + Fam::Q, v.q.end(), w.begin() + Fam::MU);
+    if (!finite_all(w)) {
+      it.reason = "no unique solution: non-finite reported value";
+      return;
+    }
+    const bool fix_x = tangent_along_x(fam, w);
+    const int P = fix_x ? Fam::X : Fam::Y;
+    const FixedParameter<Fam> sys{&fam, P, w[P]};
+    auto pb = certify_point<I, NU>(ctx, sys, w, P, kQ);
+    if (pb.certified) {  // certify_point takes the last two unknowns for the pose
+      pb.radius = 0.0;
+      for (int j : {Fam::X, Fam::Y})
+        pb.radius = std::max(pb.radius, static_cast<double>(mag(pb.box[j] - I(w[j]))));
+    }
+    finish_point(it, pb, lim, st, w);
   }
 
   template <int NU, std::size_t NW>
@@ -462,8 +529,18 @@ struct Runner {
     return pr.outcome == Outcome::certified;
   }
 
+  // What a certified piece leaves for the border pass: its parameter, its range and its tubes.
+  template <int NU>
+  struct PieceTubes {
+    int P = 0;
+    double lo = 0.0, hi = 0.0;  // the piece's parameter range (between its vertices)
+    std::array<double, NU> w0{}, w1{};  // curve points at the ends of the first and last tube
+    std::vector<Tube<I, NU>> tubes;
+  };
+
   template <class Fam>
-  ItemResult piece_of(const Fam& fam, std::size_t ai, std::size_t k, const std::vector<Limit>& leading) {
+  ItemResult piece_of(const Fam& fam, std::size_t ai, std::size_t k, const std::vector<Limit>& leading,
+                      PieceTubes<Fam::N>* keep = nullptr) {
     constexpr int NU = Fam::N;
     const workspace::Arc& a = rep.arcs[ai];
     ItemResult it = make_item("piece", a.id, int(k));
@@ -608,6 +685,14 @@ struct Runner {
       return it;
     }
     it.certified = true;
+    if (keep) {
+      keep->P = P;
+      keep->lo = lo;
+      keep->hi = hi;
+      keep->w0 = *w0;
+      keep->w1 = *w1;
+      keep->tubes = std::move(ts);
+    }
     return it;
   }
 
@@ -615,14 +700,166 @@ struct Runner {
     const ArcInfo& info = arcs[ai];
     if constexpr (n == 6)
       if (info.singular) return piece_of(info.sing, ai, k, {});
+    if constexpr (n > 6)
+      if (info.stationary) {
+        if (info.stationary == 1) return stationary_piece<1>(info.st1, ai, k);
+        return stationary_piece<kK2>(info.st2, ai, k);
+      }
+    if constexpr (n > 6)
+      if (needs_border(ai)) {
+        PieceTubes<ArcFam::N> keep;
+        ItemResult it = piece_of(info.arc, ai, k, info.limits, &keep);
+        psigns[ai][k] = it.certified ? kkt_piece(info, keep) : PieceSigns{false, "piece " + std::to_string(k) + " is not certified"};
+        return it;
+      }
     return piece_of(info.arc, ai, k, info.limits);
   }
 
-  // ---- outer border (n > 6) ---------------------------------------------------------------
-  // An arc the report calls "outer": at every vertex the KKT multipliers of min-max tension over
-  // the IK variety for the arc's leading cables, enclosed over the vertex's certified box (pose
-  // included), are positive: the margin of this sheet of the variety is T there, to first order
-  // (robots/redundant.hpp certified_minmax_multipliers).
+  // ---- the multipliers along an arc (n > 6) ------------------------------------------------
+  // KktFamily<n, n - 5> (robots/kkt_systems.hpp): the arc's equations and the stationarity of
+  // min over the IK variety of max_j v_j, v_j = -inside_j * limit residual_j (<= 0 inside),
+  // with the multipliers lambda (sum 1) and mu among the unknowns. Its tubes enclose lambda over
+  // the piece. They are the arc's own curve: at the first tube's start the KKT enclosure
+  // (projected on (q, x, y)) lies in the uniqueness region of the arc's first tube, so both curves
+  // agree there; wherever they agree the arc tube's uniqueness region is a neighbourhood of the
+  // arc's point, so by continuity (linked tubes on both sides) they agree on a relatively open
+  // and closed, hence the whole, parameter interval.
+  static constexpr int kK = n - 5;
+  using KktFam = KktFamily<n, (n > 6 ? n - 5 : 1)>;
+  static constexpr int kNK = KktFam::N;
+
+  struct TubeSigns {
+    int count = 0;  // multipliers (active constraints)
+    double s0 = 0.0, s1 = 0.0, length = 0.0;  // parameter range within the piece; chord length [m]
+    std::array<double, kK> lo{}, hi{};        // lambda_j over the tube
+    std::array<double, kK> dlo{}, dhi{};      // d lambda_j / d s over the tube
+    std::array<double, kK> end_lo{}, end_hi{}, start_lo{}, start_hi{};  // lambda_j at s1, s0
+  };
+  struct PieceSigns {
+    bool done = false;
+    std::string reason;
+    std::vector<TubeSigns> tubes;  // in increasing parameter
+    int P = 0;
+  };
+  std::vector<std::vector<PieceSigns>> psigns;
+
+  bool needs_border(std::size_t ai) const {
+    if constexpr (n == 6) return false;
+    if (arcs[ai].stationary) return arcs[ai].bad.empty();
+    const std::string& b = rep.arcs[ai].border;
+    return arcs[ai].bad.empty() && (b == "outer" || b == "interior" || b == "mixed");
+  }
+
+  KktFam kkt_family(const ArcInfo& info) const {
+    KktFam f;
+    f.model = &ctx.model;
+    f.z = ctx.z;
+    f.scale = rep.slice.T;
+    for (int j = 0; j < kK; ++j) {
+      f.limits[j] = info.limits[j];
+      f.sign[j] = -ctx.inside_sign(info.limits[j]);
+    }
+    return f;
+  }
+
+  // A piece of a stationary piece: the family's own tubes enclose lambda.
+  template <int kk>
+  ItemResult stationary_piece(const KktFamily<n, kk>& fam, std::size_t ai, std::size_t k) {
+    PieceTubes<KktFamily<n, kk>::N> keep;
+    ItemResult it = piece_of(fam, ai, k, arcs[ai].limits, &keep);
+    PieceSigns ps;
+    ps.P = keep.P;
+    if (it.certified)
+      add_signs<kk>(ps, keep.tubes, keep.lo, keep.hi, keep.P);
+    else
+      ps.reason = "piece " + std::to_string(k) + " is not certified";
+    psigns[ai][k] = std::move(ps);
+    return it;
+  }
+
+  // Per tube within [lo, hi]: lambda_j over the tube and at its ends, d lambda_j / ds.
+  template <int kk, int NU>
+  static void add_signs(PieceSigns& ps, const std::vector<Tube<I, NU>>& kt, double lo, double hi, int P) {
+    using F = KktFamily<n, kk>;
+    static_assert(F::N == NU);
+    const int Tc = P == F::X ? F::Y : F::X;
+    for (const auto& t : kt) {
+      TubeSigns ts;
+      ts.count = kk;
+      ts.s0 = std::max(t.s0, lo);
+      ts.s1 = std::min(t.s1, hi);
+      if (!(ts.s0 < ts.s1)) continue;  // beyond the piece's vertices (covered by the next piece)
+      ts.length = (ts.s1 - ts.s0) * std::sqrt(1.0 + t.g[Tc] * t.g[Tc]);
+      const auto lam = kkt_lambdas<n, kk>(t.hull);
+      const auto la = kkt_lambdas<n, kk>(t.at(ts.s0)), lb = kkt_lambdas<n, kk>(t.at(ts.s1));
+      I dsum(0.0);
+      for (int j = 1; j < kk; ++j) dsum = dsum + t.derivative[F::LAM + j - 1];
+      for (int j = 0; j < kk; ++j) {
+        const I d = j == 0 ? -dsum : t.derivative[F::LAM + j - 1];
+        ts.lo[j] = lo_of(lam[j]);
+        ts.hi[j] = hi_of(lam[j]);
+        ts.dlo[j] = lo_of(d);
+        ts.dhi[j] = hi_of(d);
+        ts.start_lo[j] = lo_of(la[j]);
+        ts.start_hi[j] = hi_of(la[j]);
+        ts.end_lo[j] = lo_of(lb[j]);
+        ts.end_hi[j] = hi_of(lb[j]);
+      }
+      ps.tubes.push_back(ts);
+    }
+    ps.done = true;
+  }
+
+  PieceSigns kkt_piece(const ArcInfo& info, const PieceTubes<ArcFam::N>& pt) {
+    PieceSigns ps;
+    ps.P = pt.P;
+    if constexpr (n > 6) {
+      const KktFam kf = kkt_family(info);
+      const int P = pt.P;
+      const auto s0 = solve_at(kf, P, pt.w0[P], kkt_start<n, kK>(kf, pt.w0.data(), pt.w0[ArcFam::X], pt.w0[ArcFam::Y]));
+      const auto s1 = solve_at(kf, P, pt.w1[P], kkt_start<n, kK>(kf, pt.w1.data(), pt.w1[ArcFam::X], pt.w1[ArcFam::Y]));
+      if (!s0 || !s1) {
+        ps.reason = "Newton found no KKT point (multipliers) at the ends of a piece";
+        return ps;
+      }
+      std::vector<Tube<I, kNK>> kt;
+      if (!tubes(kf, P, *s0, *s1, 0, kt)) {
+        ps.reason = "no tube of the KKT family encloses a piece after " + std::to_string(ctx.opt.max_bisections) +
+                    " bisections";
+        return ps;
+      }
+      for (std::size_t i = 0; i + 1 < kt.size(); ++i)
+        if (!linked(kf, kt[i], kt[i + 1], kt[i].s1)) {
+          ps.reason = "consecutive KKT tubes are not proven to hold one curve point";
+          return ps;
+        }
+      // The common point: the KKT curve at the start of its first tube is the arc's point there.
+      const Box<I, kNK> e = kt.front().at(kt.front().s0);
+      Box<I, ArcFam::N> b;
+      for (int j = 0; j < ArcFam::N; ++j) b[j] = e[j];
+      if (!pt.tubes.front().holds(b)) {
+        ps.reason = "the KKT tube is not proven to follow the arc's curve";
+        return ps;
+      }
+      add_signs<(n > 6 ? n - 5 : 1)>(ps, kt, pt.lo, pt.hi, P);
+    }
+    return ps;
+  }
+
+  // ---- the border item (n > 6) -------------------------------------------------------------
+  // The multipliers over every tube of every piece (kkt_piece). Per tube: "outer" when every
+  // lambda_j is proven > 0 (the margin of this sheet of the IK variety is T there, to first
+  // order: a KKT point of the min-max), "inside" when one lambda_j is proven < 0 (the multipliers
+  // are unique, the KKT Jacobian being nonsingular over the tube, so by Gordan's alternative a
+  // direction along the variety lowers every active v_j: the margin is < T, the pose strictly
+  // inside as far as these constraints go), else undecided. An "outer" arc is certified when
+  // every tube is outer; at an end whose stop is "split" (one multiplier reaches 0 there), the end
+  // tube may instead prove that multiplier monotone (d lambda / ds of one sign: a simple zero),
+  // increasing into the arc and positive at the tube's inner end: then it is positive on the arc
+  // up to its zero, which lies within the reported length of the end vertex (from the
+  // enclosure of lambda_j there and the derivative bound). An "interior" arc is certified when
+  // every tube is inside. A "mixed" arc is not certified (its sign change lies in some tube);
+  // the item says how much of it is proven outer and inside.
   ItemResult border_item(std::size_t ai) const {
     const workspace::Arc& a = rep.arcs[ai];
     const ArcInfo& info = arcs[ai];
@@ -635,36 +872,113 @@ struct Runner {
       it.reason = "no unique solution: " + info.bad;
       return it;
     }
-    std::vector<int> cables;
-    for (const Limit& l : info.limits) {
-      if ((l.kind != LimitKind::tension_a && l.kind != LimitKind::tension_b) || ctx.is_slack(l)) {
-        it.reason = "border: the outer-border test needs three tension constraints (not slack, length or altitude)";
-        return it;
-      }
-      cables.push_back(l.cable);
-    }
-    if (vstate[ai].empty()) {
-      it.reason = "border: the arc has no vertex";
+    if (!ctx.opt.pieces) {
+      it.reason = "border: pieces not verified (--no-pieces)";
       return it;
     }
-    for (std::size_t k = 0; k < vstate[ai].size(); ++k) {
-      const VertexState& st = vstate[ai][k];
-      if (!st.certified) {
-        it.reason = "border: vertex " + std::to_string(k) + " is not certified";
-        return it;
-      }
-      std::vector<Interval> q;
-      for (int j = 0; j < kQ; ++j) q.push_back(Interval(lo_of(st.box[j]), hi_of(st.box[j])));
-      const std::array<Interval, 3> C = {Interval(lo_of(st.box[kQ]), hi_of(st.box[kQ])),
-                                         Interval(lo_of(st.box[kQ + 1]), hi_of(st.box[kQ + 1])), Interval(ctx.z)};
-      const CertifiedMultipliers cm = certified_minmax_multipliers(ctx.model, C, q, cables, info.limits[0].kind);
-      if (!cm.all_positive()) {
-        it.reason = "border: at vertex " + std::to_string(k) + " the min-max multipliers are not proven positive (" +
-                    (cm.certified ? std::string("a multiplier is negative or undecided") : cm.status) + ")";
-        return it;
-      }
+    if (psigns[ai].empty()) {
+      it.reason = "border: the arc has no piece";
+      return it;
     }
-    it.certified = true;
+    for (std::size_t k = 0; k < psigns[ai].size(); ++k)
+      if (!psigns[ai][k].done) {
+        it.reason = "border: piece " + std::to_string(k) + ": " + psigns[ai][k].reason;
+        return it;
+      }
+    // The tubes in the arc's order (vertex 0 to the last), with their piece.
+    struct T {
+      const TubeSigns* t;
+      bool forward;  // parameter increases along the arc
+    };
+    std::vector<T> seq;
+    for (std::size_t k = 0; k < psigns[ai].size(); ++k) {
+      const PieceSigns& ps = psigns[ai][k];
+      const int P = ps.P;
+      const double sa = P == ArcFam::X ? a.vertices[k].x : a.vertices[k].y;
+      const double sb = P == ArcFam::X ? a.vertices[k + 1].x : a.vertices[k + 1].y;
+      const bool fwd = sa < sb;
+      if (fwd)
+        for (const auto& t : ps.tubes) seq.push_back({&t, true});
+      else
+        for (auto t = ps.tubes.rbegin(); t != ps.tubes.rend(); ++t) seq.push_back({&*t, false});
+    }
+    // A stationary piece is a claim of the outer border: its multipliers must be positive.
+    const bool claim_outer = a.border == "outer" || info.stationary;
+    double outer = 0.0, inside = 0.0, undecided = 0.0, total = 0.0;
+    std::string split_note;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      const TubeSigns& t = *seq[i].t;
+      total += t.length;
+      bool pos = true, neg = false;
+      for (int j = 0; j < t.count; ++j) {
+        pos = pos && t.lo[j] > 0.0;
+        neg = neg || t.hi[j] < 0.0;
+      }
+      if (pos) {
+        outer += t.length;
+        continue;
+      }
+      if (neg) {
+        inside += t.length;
+        continue;
+      }
+      // A split end: the first tube of the arc (stop_backward) or the last (stop_forward).
+      const bool at_first = i == 0 && a.stop_backward == "split";
+      const bool at_last = i + 1 == seq.size() && a.stop_forward == "split";
+      if (claim_outer && (at_first || at_last)) {
+        // Along the arc towards that end: the end is s1 of the tube when (at_last and forward) or
+        // (at_first and backward).
+        const bool end_at_s1 = at_last == seq[i].forward;
+        bool ok = true;
+        double eps = 0.0;
+        std::string which;
+        for (int j = 0; j < t.count && ok; ++j) {
+          if (t.lo[j] > 0.0) continue;
+          // Inner end positive; derivative of one sign, lambda decreasing towards the end.
+          const double inner_lo = end_at_s1 ? t.start_lo[j] : t.end_lo[j];
+          const bool decreasing_to_end = end_at_s1 ? t.dhi[j] < 0.0 : t.dlo[j] > 0.0;
+          if (!(inner_lo > 0.0) || !decreasing_to_end) {
+            ok = false;
+            break;
+          }
+          // Its zero lies within |lambda_j at the end| / min |d lambda_j / ds| of the end (in s).
+          const double end_mag = end_at_s1 ? std::max(std::fabs(t.end_lo[j]), std::fabs(t.end_hi[j]))
+                                           : std::max(std::fabs(t.start_lo[j]), std::fabs(t.start_hi[j]));
+          const double dmin = std::min(std::fabs(t.dlo[j]), std::fabs(t.dhi[j]));
+          eps = std::max(eps, rounding::div_up(end_mag, dmin));
+          which += (which.empty() ? "" : ", ") + std::string("lambda_") + std::to_string(j + 1);
+        }
+        if (ok) {
+          outer += t.length;
+          char b[256];
+          std::snprintf(b, sizeof b,
+                        "split end at vertex %zu: %s decreases monotonically (simple zero) to 0 within %.3g m "
+                        "(in %s) of the vertex, positive before",
+                        at_last ? a.vertices.size() - 1 : std::size_t(0), which.c_str(), eps,
+                        psigns[ai][at_last ? psigns[ai].size() - 1 : 0].P == ArcFam::X ? "x" : "y");
+          split_note += (split_note.empty() ? "" : "; ") + std::string(b);
+          continue;
+        }
+      }
+      undecided += t.length;
+    }
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "multipliers over %zu tubes, %.4g m of chord: all lambda > 0 over %.4g m, a lambda < 0 over %.4g m, "
+                  "undecided over %.4g m",
+                  seq.size(), total, outer, inside, undecided);
+    std::string summary = b;
+    if (!split_note.empty()) summary += "; " + split_note;
+    if (info.stationary) summary += "; second-order condition not proven";
+    const bool ok = claim_outer ? inside == 0.0 && undecided == 0.0
+                  : a.border == "interior" ? outer == 0.0 && undecided == 0.0
+                                           : false;
+    if (ok) {
+      it.certified = true;
+      it.note = summary;
+    } else {
+      it.reason = "border: the report says " + (info.stationary ? "stationary" : a.border) + "; " + summary;
+    }
     return it;
   }
 
@@ -696,9 +1010,11 @@ struct Runner {
   void run(std::vector<ItemResult>& out) {
     arcs.clear();
     vstate.assign(rep.arcs.size(), {});
+    psigns.assign(rep.arcs.size(), {});
     for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
       arcs.push_back(arc_info(rep.arcs[a]));
       vstate[a].resize(rep.arcs[a].vertices.size());
+      psigns[a].resize(rep.arcs[a].vertices.empty() ? 0 : rep.arcs[a].vertices.size() - 1);
     }
     // Pass 1: vertices, end-points, crossings, singular points.
     struct Job {
@@ -764,7 +1080,7 @@ struct Runner {
       }
       out.push_back(arc);
       if constexpr (n > 6)
-        if (rep.arcs[a].border == "outer") out.push_back(border_item(a));
+        if (needs_border(a) || (arcs[a].bad.size() && rep.arcs[a].border == "outer")) out.push_back(border_item(a));
     }
     for (; vi < point.size(); ++vi) out.push_back(point[vi]);
   }

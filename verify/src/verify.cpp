@@ -124,6 +124,7 @@ nlohmann::json to_json(const VerificationResult& r) {
               {"index", it.index},
               {"status", it.certified ? "certified" : "not certified"},
               {"reason", it.reason},
+              {"note", it.note},
               {"radius", it.radius},
               {"radius_q", it.radius_q},
               {"x", it.x},

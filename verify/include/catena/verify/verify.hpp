@@ -74,6 +74,7 @@ struct ItemResult {
   bool certified = false;
   std::string reason;     // empty when certified: "no unique solution: ...", "side condition
                           // undecided: ...", "singular: ...", "link: ...", "hausdorff: ..."
+  std::string note;       // what a certified item proved beyond its kind (border: lengths)
   double radius = 0.0;    // pose radius [m]: |true - reported| bound in x, y (max)
   double radius_q = 0.0;  // max over the IK unknowns of |true - reported| / max(1, |reported|)
   double hausdorff = 0.0; // pieces and arcs: bound on the Hausdorff distance [m]
