@@ -538,6 +538,23 @@ struct Runner {
     std::vector<Tube<I, NU>> tubes;
   };
 
+  // F(., s) has exactly one zero in a box holding both enclosures ea and eb (Krawczyk at s): the
+  // zeros that they enclose are the same.
+  template <class Fam>
+  bool one_zero_holding(const Fam& fam, int P, const Box<I, Fam::N>& ea, const Box<I, Fam::N>& eb, double s) const {
+    constexpr int NU = Fam::N;
+    const FixedParameter<Fam> sys{&fam, P, s};
+    std::array<double, NU - 1> c, R;
+    for (int k = 0, j = 0; k < NU; ++k) {
+      if (k == P) continue;
+      const double lo = std::min(lo_of(ea[k]), lo_of(eb[k])), hi = std::max(hi_of(ea[k]), hi_of(eb[k]));
+      c[j] = 0.5 * (lo + hi);
+      R[j] = rounding::mul_up(1.0 + 1e-6, std::max(rounding::sub_up(hi, c[j]), rounding::sub_up(c[j], lo)));
+      ++j;
+    }
+    return point_test<I>(sys, c, R, ctx.method).outcome == Outcome::certified;
+  }
+
   template <class Fam>
   ItemResult piece_of(const Fam& fam, std::size_t ai, std::size_t k, const std::vector<Limit>& leading,
                       PieceTubes<Fam::N>* keep = nullptr) {
@@ -837,7 +854,7 @@ struct Runner {
       const Box<I, kNK> e = kt.front().at(kt.front().s0);
       Box<I, ArcFam::N> b;
       for (int j = 0; j < ArcFam::N; ++j) b[j] = e[j];
-      if (!pt.tubes.front().holds(b)) {
+      if (!pt.tubes.front().holds(b) && !one_zero_holding(info.arc, P, pt.tubes.front().at(kt.front().s0), b, kt.front().s0)) {
         ps.reason = "the KKT tube is not proven to follow the arc's curve";
         return ps;
       }
