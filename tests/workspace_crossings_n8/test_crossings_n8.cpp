@@ -42,7 +42,8 @@ TraceOptions float_options() {
   o.start_y = r.slice.start.y();
   o.certified = false;
   o.step = 0.25;
-  o.regions = false;  // the arcs are all the listing needs
+  o.regions = false;    // the arcs are all the listing needs
+  o.crossings = false;  // listed here, on the traced arcs, by the function under test
   return o;
 }
 
@@ -135,7 +136,7 @@ verify::VerificationResult verify_crossings(const Report& r) {
 
 TEST(CrossingsN8, TheInteriorIsCrissCrossed) {
   const Listed& l = listed();
-  EXPECT_TRUE(l.traced.crossings.empty());  // the tracer itself lists none (yet)
+  EXPECT_TRUE(l.traced.crossings.empty());  // crossings = false: the tracer listed none
   EXPECT_GE(l.st.listed, 10);
   EXPECT_EQ(long(l.rep.crossings.size()), l.st.listed);
   EXPECT_EQ(l.rep.counts.at("crossings"), l.st.listed);
@@ -161,6 +162,21 @@ TEST(CrossingsN8, TheInteriorIsCrissCrossed) {
 
 // The model's equations evaluated here, not through the listing's system: both IK residuals at
 // the crossing's pose, each solution's three leading cables at H = T^2, the others below.
+// With crossings on (the default), the tracer lists the same crossings itself.
+TEST(CrossingsN8, TheTracerListsThem) {
+  TraceOptions o = float_options();
+  o.crossings = true;
+  const Report r = trace_redundant(calibrated(), o);
+  const Listed& l = listed();
+  ASSERT_EQ(r.crossings.size(), l.rep.crossings.size());
+  EXPECT_EQ(r.counts.at("crossings"), l.st.listed);
+  for (std::size_t k = 0; k < r.crossings.size(); ++k) {
+    EXPECT_EQ(r.crossings[k].arcs, l.rep.crossings[k].arcs);
+    EXPECT_NEAR(r.crossings[k].x, l.rep.crossings[k].x, 1e-12);
+    EXPECT_NEAR(r.crossings[k].y, l.rep.crossings[k].y, 1e-12);
+  }
+}
+
 TEST(CrossingsN8, ResidualsOfBothSolutions) {
   const Listed& l = listed();
   const double T = float_options().T, z = float_options().z;

@@ -18,6 +18,7 @@
 #include "catena/workspace/redundant.hpp"
 #include "catena/workspace/step.hpp"
 #include "redundant_classify.hpp"
+#include "redundant_crossings.hpp"
 #include "redundant_kkt.hpp"
 #include "trace_setup.hpp"
 #include "redundant_systems.hpp"
@@ -1121,7 +1122,6 @@ Report RedundantTracer<n>::run() {
   completion();
   rep_.timings["completion"] = seconds_since(t0);
   rep_.counts["kantorovich_tests_completion"] = tests_ - tests_before;
-  rep_.timings["crossings"] = 0.0;
   rep_.timings["singular"] = 0.0;
 
   t0 = Clock::now();
@@ -1141,6 +1141,16 @@ Report RedundantTracer<n>::run() {
     detail::trace_stationary_pieces<n>(in, rep_, arc_leading_, kkt_);
   }
   rep_.timings["stationary"] = seconds_since(t0);
+  // Every arc exists and has its final id: where two of them cross on different IK solutions
+  // (the interior "criss-crossed by arcs"), certified (redundant_crossings.hpp).
+  rep_.timings["crossings"] = 0.0;
+  if (opt_.crossings) {
+    detail::RedundantCrossingOptions co;
+    co.z = opt_.z;
+    co.certify = opt_.certified;
+    co.progress = opt_.progress;
+    detail::list_redundant_crossings(model_, cons_, co, rep_);
+  }
   t0 = Clock::now();
   if (opt_.regions) classify();
   rep_.timings["regions"] = seconds_since(t0);
@@ -1158,11 +1168,11 @@ Report RedundantTracer<n>::run() {
   rep_.counts["vertices"] = vertices;
   rep_.counts["certified_vertices"] = certified;
   rep_.counts["end_points"] = long(rep_.end_points.size());
-  rep_.counts["crossings"] = 0;
+  if (!opt_.crossings) rep_.counts["crossings"] = 0;
   rep_.counts["singular_points"] = long(rep_.singular_points.size());
   rep_.counts["regions"] = long(rep_.regions.size());
   rep_.counts["kantorovich_tests"] = tests_;
-  rep_.notes.push_back("n > 6: crossings of arcs and singular curves are not traced; singular points met are listed");
+  rep_.notes.push_back("n > 6: singular curves are not traced; singular points met are listed");
   if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
   return rep_;
 }
