@@ -157,15 +157,30 @@ std::string proven(const workspace::Report& rep) {
   if (n == rep.counts.end()) return "not verified";
   const long bad = rep.counts.at("verified_not_certified");
   if (bad == 0) return "certified (verify: all " + std::to_string(n->second) + " items)";
-  return "not certified (verify refused " + std::to_string(bad) + " of " + std::to_string(n->second) + " items)";
+  std::string by;  // which kinds were refused, e.g. "2 border, 17 vertex"
+  for (const auto& [key, count] : rep.counts) {
+    const std::string suffix = "_refused";
+    if (count == 0 || key.rfind("verified_", 0) != 0 || key.size() <= suffix.size() + 9 ||
+        key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    by += (by.empty() ? "" : ", ") + std::to_string(count) + " " + key.substr(9, key.size() - 9 - suffix.size());
+  }
+  return "not certified (verify refused " + std::to_string(bad) + " of " + std::to_string(n->second) + " items" +
+         (by.empty() ? "" : ": " + by) + ")";
+}
+
+double timing(const workspace::Report& rep, const char* stage) {
+  const auto t = rep.timings.find(stage);
+  return t == rep.timings.end() ? 0.0 : t->second;
 }
 
 void row(std::ostringstream& table, const std::string& name, const workspace::Report& rep) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-34s%9.3f%9.3f%9.3f%9.3f%9.3f%6ld%6ld%7ld%9.2f\n", name.c_str(),
-                rep.timings.at("extremal"), rep.timings.at("continuation"), rep.timings.at("completion"),
-                rep.timings.at("regions"), rep.timings.at("total"), rep.counts.at("arcs"), rep.counts.at("end_points"),
-                rep.counts.at("outer_arcs"), rep.union_area);
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%-34s%9.3f%9.3f%9.3f%9.3f%9.3f%9.3f%9.3f%9.3f%6ld%6ld%7ld%9.2f\n", name.c_str(),
+                timing(rep, "extremal"), timing(rep, "continuation"), timing(rep, "completion"),
+                timing(rep, "stationary"), timing(rep, "crossings"), timing(rep, "regions"), timing(rep, "total"),
+                timing(rep, "verify"), rep.counts.at("arcs"), rep.counts.at("end_points"), rep.counts.at("outer_arcs"),
+                rep.union_area);
   std::string line = buf;
   line.pop_back();  // the newline
   table << line << "  " << proven(rep) << "\n";
@@ -177,7 +192,8 @@ void row(std::ostringstream& table, const std::string& name, const workspace::Re
 std::string cogiro_figures(const fs::path& dir) {
   std::ostringstream table, notes;
   table << "COGIRO (certified traces, each re-proven by verify)\n"
-        << "report                             extremal    cont.    compl.  regions    total  arcs  ends  outer  area[m2]  verify\n";
+        << "stage times [s]; total is the trace's (verify not included), one thread\n"
+        << "report                             extremal    cont.    compl.    stat.   cross.  regions    total   verify  arcs  ends  outer  area[m2]  what verify proved\n";
   for (const std::string name : {"cogiro-calibrated", "cogiro"}) {
     const Robot r = load_robot(resolve_robot(name));
     workspace::TraceOptions o = cogiro_options(r, name);
@@ -209,8 +225,8 @@ std::string cogiro_figures(const fs::path& dir) {
               << "): the T = 470 N workspace is empty. Fig. 7-9 for it are margin maps (" << mm.seconds
               << " s, not certified)\n";
         char buf[256];
-        std::snprintf(buf, sizeof buf, "%-34s%9s%9s%9s%9s%9.3f%6s%6s%7s%9.2f\n", (name + " margin map").c_str(), "-",
-                      "-", "-", "-", mm.seconds, "-", "-", "-", 0.0);
+        std::snprintf(buf, sizeof buf, "%-34s%9s%9s%9s%9s%9s%9s%9.3f%9s%6s%6s%7s%9.2f\n", (name + " margin map").c_str(),
+                      "-", "-", "-", "-", "-", "-", mm.seconds, "-", "-", "-", "-", 0.0);
         table << buf;
         continue;
       }

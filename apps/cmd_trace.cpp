@@ -146,6 +146,12 @@ void certify_by_verify(Report& rep, const Robot& robot, int threads) {
   rep.counts["verified_items"] = v.certified + v.not_certified;
   rep.counts["verified_certified"] = v.certified;
   rep.counts["verified_not_certified"] = v.not_certified;
+  // Per kind (vertex, piece, end_point, crossing, arc, border, ...): what a reader of the report
+  // needs to see which part of it verify could not prove.
+  for (const auto& [kind, cn] : v.by_kind) {
+    rep.counts["verified_" + kind] = cn.first;
+    rep.counts["verified_" + kind + "_refused"] = cn.second;
+  }
   if (!v.all_certified()) {
     rep.slice.certified = false;
     rep.notes.push_back("verify refused " + std::to_string(v.not_certified) + " of " +
