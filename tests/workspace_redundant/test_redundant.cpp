@@ -443,3 +443,73 @@ TEST(RedundantTrace, BalancedRowsKeepTheZerosAndTheHessianBound) {
   for (double v : x) sx.push_back(std::max(std::fabs(v), 1.0));
   check_move_bound(catena::workspace::detail::balance_rows(move, x, sx), x, 1e-3);
 }
+
+// The arc's Kantorovich test with the structured enclosure (redundant_systems.hpp: each cable's
+// terms in Dual<Interval, 4>) against the generic one (Dual<Interval, 25> over every unknown):
+// the same f and J over a point and over a box, and the same test constants. Plain hides the
+// system's type, so that kantorovich() takes the generic enclosure for it.
+template <class S>
+struct Plain {
+  static constexpr int N = S::N, M = S::M;
+  S sys;
+  template <class T>
+  void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
+    sys(x, f);
+  }
+  void hessian_row_bounds(const std::array<Interval, N>& X, const std::array<double, N>& d,
+                          std::array<double, M>& out) const {
+    sys.hessian_row_bounds(X, d, out);
+  }
+};
+
+TEST(RedundantTrace, StructuredArcEnclosureIsTheGenericOne) {
+  const CdprModel m(calibrated());
+  const IkSolution s = solve_ik(m, Eigen::Vector3d(0.3, -0.2, 2.0));
+  ASSERT_EQ(s.q.size(), 24u);
+  const std::array<Limit, 3> lim = {Limit{LimitKind::tension_b, 2, 470.0}, Limit{LimitKind::tension_b, 4, 470.0},
+                                    Limit{LimitKind::tension_b, 7, 470.0}};
+  for (int axis : {0, 1}) {
+    const BorderSystem<8, 3> arc(m, lim, Eigen::Vector3d(0.3, -0.2, 2.0), axis);
+    std::array<double, 25> z;
+    std::copy(s.q.begin(), s.q.end(), z.begin());
+    z[24] = axis == 0 ? 0.3 : -0.2;
+    std::vector<double> scale(25);
+    for (int k = 0; k < 25; ++k) scale[k] = std::max(std::fabs(z[k]), k % 3 == 2 || k == 24 ? 1.0 : 10.0);
+    const auto balanced = catena::workspace::detail::balance_rows(arc, z, scale);
+    using Balanced = std::remove_cvref_t<decltype(balanced)>;
+    const ScaledSystem<Balanced> g(balanced, scale);
+    std::array<double, 25> z0;
+    for (int k = 0; k < 25; ++k) z0[k] = z[k] / g.d[k];
+    for (double rel : {0.0, 1e-4}) {
+      Box<Interval, 25> Z;
+      for (int k = 0; k < 25; ++k) Z[k] = Interval(z0[k] - rel * std::fabs(z0[k]), z0[k] + rel * std::fabs(z0[k]));
+      Box<Interval, 25> f1, f2;
+      IMat<Interval, 25, 25> J1, J2;
+      catena::enclose_with_jacobian(g, Z, f1, J1);                       // generic
+      catena::workspace::detail::enclose_with_jacobian(g, Z, f2, J2);  // structured
+      long nonzero = 0;
+      for (int i = 0; i < 25; ++i) {
+        EXPECT_EQ(f1[i].lo(), f2[i].lo()) << "row " << i;
+        EXPECT_EQ(f1[i].hi(), f2[i].hi()) << "row " << i;
+        for (int c = 0; c < 25; ++c) {
+          EXPECT_EQ(J1[i][c].lo(), J2[i][c].lo()) << "J(" << i << ", " << c << ")";
+          EXPECT_EQ(J1[i][c].hi(), J2[i][c].hi()) << "J(" << i << ", " << c << ")";
+          nonzero += J1[i][c].lo() != 0.0 || J1[i][c].hi() != 0.0;
+        }
+      }
+      EXPECT_GT(nonzero, 100);  // 16 cable rows x 4, 6 equilibrium rows x 25, 3 limit rows x 2
+    }
+    KantorovichOptions ko;
+    ko.scale = scale;
+    ko.widen_uniqueness = false;
+    const KantorovichResult a = kantorovich(balanced, z, ko);
+    const KantorovichResult b = kantorovich(Plain<Balanced>{balanced}, z, ko);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.beta, b.beta);
+    EXPECT_EQ(a.eta, b.eta);
+    EXPECT_EQ(a.gamma, b.gamma);
+    EXPECT_EQ(a.h, b.h);
+    EXPECT_EQ(a.r0, b.r0);
+  }
+}
+

@@ -167,6 +167,11 @@ ClassifyOutput classify_arcs(const ClassifyInput& in, Report& rep) {
       ++out.faces_without_point;
       continue;
     }
+    if (in.inside_witness && in.inside_witness((*p)[0], (*p)[1])) {
+      inside[f] = 1;
+      ++out.faces_by_witness;
+      continue;
+    }
     const double m = in.margin((*p)[0], (*p)[1]);
     inside[f] = std::isnan(m) ? -1 : (m <= in.T ? 1 : 0);
   }

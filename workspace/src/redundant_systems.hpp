@@ -15,10 +15,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "catena/interval/interval.hpp"
 #include "catena/robots/model.hpp"
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/box.hpp"
+#include "catena/solvers/kantorovich.hpp"
 #if __has_include("catena/robots/hessian_bound.hpp")
 #include "catena/robots/hessian_bound.hpp"
 #define CATENA_MOVE_HESSIAN_BOUND 1
@@ -163,6 +167,65 @@ RowScaled<S> balance_rows(const S& sys, const std::array<double, S::N>& z, const
   if (!(big > 0.0)) return out;
   for (int r = 0; r < S::M; ++r) out.e[r] = std::exp2(-std::round(std::log2(std::max(g[r], 1e-3 * big))));
   return out;
+}
+
+// The Kantorovich test of an arc (certified_step: kantorovich(balance_rows(BorderSystem<n, n - 5>))
+// runs on ScaledSystem<RowScaled<...>> and encloses f and J at the point with Dual<Interval, N>
+// over all N = 3n + 1 unknowns, although cable i's terms depend on 4 of them (Fx_i, Fz_i, L0_i
+// and the free coordinate) and a limit on 3: a fifth of that test's time on COGIRO. This overload,
+// found by argument-dependent lookup (RowScaled is declared here) and chosen as the more
+// constrained one, evaluates each cable's terms and each limit in Dual<Interval, 4> and assembles
+// the rows as CdprModel::ik_residuals, BorderSystem, RowScaled and ScaledSystem do, in
+// Dual<Interval, N> with the same operations in the same order: the derivatives it leaves out are
+// exact zeros there, so f and J are the same intervals (tests/workspace_redundant compares them).
+template <class S>
+struct ScaledArcTraits : std::false_type {};
+template <int n_, int k_>
+struct ScaledArcTraits<ScaledSystem<RowScaled<BorderSystem<n_, k_>>>>
+    : std::bool_constant<BorderSystem<n_, k_>::F == 1> {
+  static constexpr int n = n_, k = k_;
+};
+
+template <class I, System S>
+  requires(std::is_same_v<I, Interval> && ScaledArcTraits<S>::value)
+void enclose_with_jacobian(const S& g, const Box<I, S::N>& Z, Box<I, S::M>& f, IMat<I, S::M, S::N>& J) {
+  constexpr int n = ScaledArcTraits<S>::n, k = ScaledArcTraits<S>::k, N = S::N, M = S::M, Q = 3 * n;
+  using D = Dual<Interval, N>;
+  using D4 = Dual<Interval, 4>;
+  const auto& arc = g.sys.sys;  // BorderSystem<n, k>
+  const CdprModel& m = *arc.model;
+  // ScaledSystem: x = D z; per cable, unknowns 0..2 are its q and 3 the free coordinate.
+  auto x_of = [&](int column, int slot) { return D4::variable(Z[column], slot) * g.d[column]; };
+  std::array<D4, 3> p = {D4(arc.C.x()), D4(arc.C.y()), D4(arc.C.z())};
+  p[arc.free_axis] = x_of(Q, 3);
+  auto widen = [&](const D4& a, int i) {
+    D w(a.a);
+    for (int c = 0; c < 3; ++c) w.v[3 * i + c] = a.v[c];
+    w.v[Q] = a.v[3];
+    return w;
+  };
+  std::array<D, M> fd;
+  // CdprModel::ik_residuals.
+  const double s = 1.0 / m.weight();
+  D wrench[6] = {D(m.f_ext.x()), D(m.f_ext.y()), D(m.f_ext.z()), D(m.m_ext.x()), D(m.m_ext.y()), D(m.m_ext.z())};
+  std::array<D4, Q> q;
+  for (int i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) q[3 * i + c] = x_of(3 * i + c, c);
+    D4 t[8];
+    m.cable_terms(i, q[3 * i], q[3 * i + 1], q[3 * i + 2], p[0], p[1], p[2], t);
+    fd[2 * i] = widen(t[0], i);
+    fd[2 * i + 1] = widen(t[1], i);
+    for (int r = 0; r < 6; ++r) wrench[r] = wrench[r] + widen(t[2 + r], i);
+  }
+  for (int r = 0; r < 6; ++r) fd[2 * n + r] = wrench[r] * s;
+  // BorderSystem: the leading constraints (each reads its cable's q only).
+  for (int j = 0; j < k; ++j) fd[2 * n + 6 + j] = widen(m.limit_residual(arc.limits[j], q.data()), arc.limits[j].cable);
+  // RowScaled.
+  for (int r = 0; r < M; ++r) fd[r] = fd[r] * D(g.sys.e[r]);
+  for (int i = 0; i < M; ++i) {
+    f[i] = fd[i].a;
+    for (int c = 0; c < N; ++c) J[i][c] = fd[i].v[c];
+  }
 }
 
 }  // namespace catena::workspace::detail

@@ -258,6 +258,8 @@ class RedundantTracer {
   bool on_traced_arc(const std::vector<int>& lead, double x, double y, const Qv& q) const;
   void completion();
   double margin_at(double x, double y) const;
+  bool inside_witness(double x, double y) const;
+  double lower_tensions(const Eigen::Vector3d& C, std::vector<double>& q) const;
   int local_kkt_sign(const std::vector<int>& lead, const Vertex& v) const;
   void split_by_kkt();
   void classify();
@@ -928,6 +930,138 @@ double RedundantTracer<n>::margin_at(double x, double y) const {
   }
 }
 
+// A pose is inside (margin <= T) as soon as one IK solution there has every tension below T: the
+// margin is the least largest tension over the IK variety. Such a q is looked for from the
+// vertices nearest to the pose (the nearest of each arc, the closest arcs first), whose q are IK
+// solutions: minimum-norm Gauss-Newton (solve_ik_from) in steps of 10 cm along the segment to the
+// pose, then descent of the largest tension within the variety (lower_tensions). A witness shows
+// margin <= T directly (to the IK residual, floating point as the margin); when none is found
+// (the faces outside, faces whose margin is T within a few hundredths of a newton) the Ipopt
+// min-max decides, ~80 ms per face.
+template <int n>
+bool RedundantTracer<n>::inside_witness(double x, double y) const {
+  struct Near {
+    double d;
+    int arc, vertex;
+  };
+  std::vector<Near> near;
+  for (int a = 0; a < int(rep_.arcs.size()); ++a) {
+    const auto& vs = rep_.arcs[a].vertices;
+    Near best{INFINITY, a, -1};
+    for (int k = 0; k < int(vs.size()); ++k) {
+      const double d = std::hypot(vs[k].x - x, vs[k].y - y);
+      if (int(vs[k].q.size()) >= Q && d < best.d) best = {d, a, k};
+    }
+    if (best.vertex >= 0) near.push_back(best);
+  }
+  std::sort(near.begin(), near.end(), [](const Near& u, const Near& v) { return u.d < v.d; });
+  constexpr int tries = 3;
+  constexpr double step = 0.1;  // [m]
+  const Eigen::Vector3d C(x, y, opt_.z);
+  for (int i = 0; i < int(near.size()) && i < tries; ++i) {
+    const Vertex& v = rep_.arcs[near[i].arc].vertices[near[i].vertex];
+    std::vector<double> q(v.q.begin(), v.q.begin() + Q);
+    const int m = std::max(1, int(std::ceil(near[i].d / step)));
+    bool reached = true;
+    for (int s = 1; s <= m && reached; ++s) {
+      const double t = double(s) / m;
+      try {
+        q = solve_ik_from(model_, Eigen::Vector3d(v.x + t * (x - v.x), v.y + t * (y - v.y), opt_.z), q).q;
+      } catch (const std::exception&) {
+        reached = false;
+      }
+    }
+    if (reached && lower_tensions(C, q) < -1e-9) return true;
+  }
+  return false;
+}
+
+// Lowers the largest tension violation over the IK variety at C from q (an IK solution), until it
+// is below 0 or no step helps: the variety's tangent at q is the kernel Z of J_q (n - 6
+// dimensional); with g_c = Z^T grad v_c for the cables within 0.02 of the largest violation, the
+// direction d (unit, in Z's coordinates) minimising max_c g_c . d is among -g_c / |g_c| and, in two
+// dimensions, the directions where two of the g_c . d are equal; a step along Z d, back onto the
+// variety by solve_ik_from, is kept when the largest violation decreases (halved up to 12 times).
+// Floating point; returns the largest violation at the final q.
+template <int n>
+double RedundantTracer<n>::lower_tensions(const Eigen::Vector3d& C, std::vector<double>& q) const {
+  constexpr int R = 2 * n + 6, D = Q - R;
+  std::vector<int> tension;
+  for (int c = 0; c < int(cons_.size()); ++c)
+    if (cons_[c].lead.kind == "tension") tension.push_back(c);
+  auto largest = [&](const std::vector<double>& qq) -> double {
+    if (!fx_positive(qq.data())) return INFINITY;
+    double v = -INFINITY;
+    for (int c : tension) v = std::max(v, violation(c, qq.data()));
+    return v;
+  };
+  const IkSystem<n> ik(model_, C);
+  double vmax = largest(q);
+  for (int it = 0; it < 20 && vmax >= -1e-9; ++it) {
+    Qv qa;
+    std::copy(q.begin(), q.end(), qa.begin());
+    Eigen::Matrix<double, R, 1> f;
+    Eigen::Matrix<double, R, Q> J;
+    evaluate_with_jacobian(ik, qa, f, J);
+    const Eigen::HouseholderQR<Eigen::Matrix<double, Q, R>> qr(J.transpose());
+    const Eigen::Matrix<double, Q, Q> Qm = qr.householderQ();
+    const Eigen::Matrix<double, Q, D> Z = Qm.template rightCols<D>();
+    std::vector<Eigen::Matrix<double, D, 1>> g;
+    for (int c : tension) {
+      if (!(violation(c, q.data()) >= vmax - 0.02)) continue;
+      using D3 = Dual<double, 3>;
+      const int i = cons_[c].lim.cable;
+      std::array<D3, Q> qd;
+      for (int k = 0; k < Q; ++k) qd[k] = D3(q[k]);
+      for (int k = 0; k < 3; ++k) qd[3 * i + k] = D3::variable(q[3 * i + k], k);
+      const D3 vc = model_.limit_residual(cons_[c].lim, qd.data()) * cons_[c].sign;
+      Eigen::Matrix<double, Q, 1> grad = Eigen::Matrix<double, Q, 1>::Zero();
+      for (int k = 0; k < 3; ++k) grad(3 * i + k) = vc.v[k];
+      g.push_back(Z.transpose() * grad);
+    }
+    std::vector<Eigen::Matrix<double, D, 1>> cand;
+    for (const auto& a : g)
+      if (a.norm() > 0.0) cand.push_back(-a.normalized());
+    if constexpr (D == 2)
+      for (std::size_t a = 0; a < g.size(); ++a)
+        for (std::size_t b = a + 1; b < g.size(); ++b) {
+          const Eigen::Matrix<double, 2, 1> e = g[a] - g[b];
+          if (!(e.norm() > 0.0)) continue;
+          const Eigen::Matrix<double, 2, 1> p = Eigen::Matrix<double, 2, 1>(-e(1), e(0)).normalized();
+          cand.push_back(p);
+          cand.push_back(-p);
+        }
+    double best = INFINITY;
+    Eigen::Matrix<double, D, 1> dir = Eigen::Matrix<double, D, 1>::Zero();
+    for (const auto& d : cand) {
+      double worst = -INFINITY;
+      for (const auto& a : g) worst = std::max(worst, a.dot(d));
+      if (worst < best) best = worst, dir = d;
+    }
+    if (!(best < 0.0)) break;
+    bool moved = false;
+    double alpha = std::max(0.02, 2.0 * std::fabs(vmax)) / -best;
+    for (int h = 0; h < 12 && !moved; ++h, alpha *= 0.5) {
+      const Eigen::Matrix<double, Q, 1> dq = alpha * (Z * dir);
+      std::vector<double> qt(Q);
+      for (int k = 0; k < Q; ++k) qt[k] = q[k] + dq(k);
+      try {
+        qt = solve_ik_from(model_, C, qt).q;
+      } catch (const std::exception&) {
+        continue;
+      }
+      const double vt = largest(qt);
+      if (vt < vmax) {
+        q = qt;
+        vmax = vt;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  return vmax;
+}
+
 // The KKT condition of min s s.t. violation_c(q) <= s on the IK variety at an arc point: the left
 // null vector w of K = [J_q IK; grad of the leading constraints] gives sum mu_i grad f_i +
 // sum lambda_j grad v_j = 0; the point is a local min-max (the margin equals T locally) when the
@@ -1042,6 +1176,7 @@ void RedundantTracer<n>::classify() {
     ++evaluations;
     return margin_at(x, y);
   };
+  if (!opt_.ideal) in.inside_witness = [&](double x, double y) { return inside_witness(x, y); };
   const detail::ClassifyOutput out = detail::classify_arcs(in, rep_);
   long outer = 0, interior = 0, kkt_agree = 0, kkt_checked = 0;
   std::ostringstream roles;
@@ -1075,10 +1210,12 @@ void RedundantTracer<n>::classify() {
   rep_.counts["mixed_arcs"] = long(rep_.arcs.size()) - outer - interior;
   rep_.counts["interior_arcs"] = interior;
   rep_.counts["margin_evaluations"] = evaluations;
+  rep_.counts["faces_inside_by_witness"] = out.faces_by_witness;
   rep_.counts["kkt_agreeing_arcs"] = kkt_agree;
   rep_.counts["kkt_checked_arcs"] = kkt_checked;
   rep_.notes.push_back("regions: faces of the arrangement of all arcs whose interior point has a tension margin <= T "
-                       "(Ipopt min-max; not certified); arc roles from the faces on either side");
+                       "(an IK solution there with every tension below T, else the Ipopt min-max; not certified); arc "
+                       "roles from the faces on either side");
   rep_.notes.push_back("arc roles (kkt: vertices with multipliers of one sign / of mixed signs): " + roles.str());
 }
 
@@ -1177,9 +1314,21 @@ Report RedundantTracer<n>::run() {
   return rep_;
 }
 
+// Eigen spreads its larger products (the 48 x 48 Krawczyk tests of the stationary pieces, the
+// 50 x 50 crossing tests) over every OpenMP thread by itself: the trace uses opt.threads, no more
+// (a 1-thread COGIRO trace spent ~5 % of its samples in OpenMP spin-waits). Restored on return.
+struct EigenThreads {
+  int saved;
+  explicit EigenThreads(int threads) : saved(Eigen::nbThreads()) { Eigen::setNbThreads(std::max(1, threads)); }
+  ~EigenThreads() { Eigen::setNbThreads(saved); }
+  EigenThreads(const EigenThreads&) = delete;
+  EigenThreads& operator=(const EigenThreads&) = delete;
+};
+
 }  // namespace
 
 Report trace_redundant(const Robot& robot, const TraceOptions& opt) {
+  const EigenThreads eigen_threads(opt.threads);
   switch (robot.n()) {
     case 7: return RedundantTracer<7>(robot, opt).run();
     case 8: return RedundantTracer<8>(robot, opt).run();
