@@ -65,13 +65,19 @@ int main() {
     std::printf("%-24s%13ld%13ld%13ld%15.3f\n", run.name.c_str(), run.rep.counts["kantorovich_tests_extremal"],
                 run.rep.counts["kantorovich_tests_continuation"], run.rep.counts["kantorovich_tests_completion"],
                 run.rep.timings["kkt_split"]);
-  std::printf("%-24s%10s%10s%10s%10s%10s%10s%10s\n", "stationary pieces", "pieces", "2 cables", "1 cable", "vertices",
-              "proven", "splits", "unlinked");
+  std::printf("%-24s%10s%10s%10s%10s%10s%10s%10s%10s%10s\n", "stationary pieces", "pieces", "2 cables", "1 cable",
+              "vertices", "proven", "events", "proven", "splits", "unlinked");
   for (auto& run : runs)
-    std::printf("%-24s%10ld%10ld%10ld%10ld%10ld%10ld%10ld\n", run.name.c_str(), run.rep.counts["stationary_pieces"],
-                run.rep.counts["stationary_pieces_2"], run.rep.counts["stationary_pieces_1"],
-                run.rep.counts["stationary_vertices"], run.rep.counts["stationary_certified_vertices"],
-                run.rep.counts["stationary_split_points"], run.rep.counts["stationary_unlinked"]);
+    std::printf("%-24s%10ld%10ld%10ld%10ld%10ld%10ld%10ld%10ld%10ld\n", run.name.c_str(),
+                run.rep.counts["stationary_pieces"], run.rep.counts["stationary_pieces_2"],
+                run.rep.counts["stationary_pieces_1"], run.rep.counts["stationary_vertices"],
+                run.rep.counts["stationary_certified_vertices"], run.rep.counts["stationary_event_vertices"],
+                run.rep.counts["stationary_event_certified"], run.rep.counts["stationary_split_points"],
+                run.rep.counts["stationary_unlinked"]);
+  std::printf("%-24s%13s%13s%13s\n", "regions", "faces", "by witness", "by Ipopt");
+  for (auto& run : runs)
+    std::printf("%-24s%13ld%13ld%13ld\n", run.name.c_str(), run.rep.counts["faces"],
+                run.rep.counts["faces_inside_by_witness"], run.rep.counts["margin_evaluations"]);
   // CATENA_BENCH_JSON=path: the first run's report, to look at (catena figures / plots).
   if (const char* out = std::getenv("CATENA_BENCH_JSON")) {
     if (std::FILE* f = std::fopen(out, "w")) {

@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "catena/interval/jacobian.hpp"
 #include "catena/robots/ik.hpp"
+#include "catena/robots/kkt_systems.hpp"
 #include "catena/robots/systems.hpp"
+#include "catena/solvers/krawczyk.hpp"
 #include "catena/workspace/geometry.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "../../workspace/src/redundant_systems.hpp"
@@ -513,3 +516,92 @@ TEST(RedundantTrace, StructuredArcEnclosureIsTheGenericOne) {
   }
 }
 
+// Issue 7, the event points of the stationary pieces. Where a piece starts (a split point of an
+// arc, a multiplier vanishing or a cable reaching T on another piece) and where it stops at a
+// multiplier or a cable at T, its vertex is a regular zero of the piece's KktEvent system (x and
+// y free; robots/kkt_systems.hpp): Krawczyk proves it there (the certified tracer marks such a
+// vertex certified only so), and refuses the same vertex with the event of another cable.
+template <int k>
+bool event_proven(const CdprModel& m, const Arc& a, const Vertex& v, double z, double T, int zero, int extra_cable) {
+  KktFamily<8, k> fam;
+  fam.model = &m;
+  fam.z = z;
+  fam.scale = T;
+  for (int j = 0; j < k; ++j) {
+    fam.limits[j] = limit_of(a.leading[j], T);
+    fam.sign[j] = 1.0;
+  }
+  KktEvent<8, k> ev;
+  ev.fam = fam;
+  ev.zero = zero;
+  if (zero < 0) ev.extra = Limit{LimitKind::tension_b, extra_cable - 1, T};
+  std::array<double, KktFamily<8, k>::N> u{};
+  for (int c = 0, j = 0; c < KktFamily<8, k>::N; ++c)
+    u[c] = c == KktFamily<8, k>::X ? v.x : c == KktFamily<8, k>::Y ? v.y : v.q[j++];
+  return verify_root<Interval>(ev, u).certified();
+}
+
+bool event_proven(const CdprModel& m, const Arc& a, const Vertex& v, double z, double T, int zero, int extra_cable) {
+  return a.leading.size() == 1 ? event_proven<1>(m, a, v, z, T, zero, extra_cable)
+                               : event_proven<2>(m, a, v, z, T, zero, extra_cable);
+}
+
+// The cable named in "... (cable c)" or "cable c at T ...", 0 when none.
+int cable_in(const std::string& s) {
+  const std::size_t p = s.find("cable ");
+  return p == std::string::npos ? 0 : std::atoi(s.c_str() + p + 6);
+}
+
+TEST(RedundantTrace, StationaryPieceEventsAreProvenOnTheirEventSystems) {
+  const Report& rep = sagging();
+  const CdprModel m(calibrated());
+  const double z = rep.slice.z, T = rep.slice.T;
+  long proven = 0, refused = 0;
+  for (const Arc& a : rep.arcs) {
+    const int k = int(a.leading.size());
+    if (k >= 3 || a.vertices.size() < 2) continue;
+    auto index_of = [&](int cable) {
+      for (int j = 0; j < k; ++j)
+        if (a.leading[j].cable == cable) return j;
+      return -1;
+    };
+    auto other_cable = [&](int cable) {  // a tension cable neither leading nor `cable`
+      for (int c = 1; c <= 8; ++c)
+        if (c != cable && index_of(c) < 0) return c;
+      return 0;
+    };
+    // The start: a constraint that left (split, multiplier: now at T) or one that joined (its
+    // multiplier 0).
+    const int c0 = cable_in(a.start);
+    if (c0 > 0) {
+      const bool joined = a.start.rfind("cable ", 0) == 0;
+      const int zero = joined ? index_of(c0) : -1;
+      EXPECT_TRUE(event_proven(m, a, a.vertices.front(), z, T, zero, c0)) << "piece " << a.id << ": " << a.start;
+      ++proven;
+      if (!joined) {
+        EXPECT_FALSE(event_proven(m, a, a.vertices.front(), z, T, -1, other_cable(c0))) << "piece " << a.id;
+        ++refused;
+      }
+    }
+    // The stop: a multiplier at 0 (the smallest) or a cable at T.
+    const Vertex& last = a.vertices.back();
+    if (a.stop_forward == "multiplier") {
+      int j0 = 0;
+      double l0 = 1.0;
+      for (int j = 1; j < k; ++j) l0 -= last.q[24 + 22 + j - 1];
+      double best = std::fabs(l0);
+      for (int j = 1; j < k; ++j)
+        if (std::fabs(last.q[24 + 22 + j - 1]) < best) best = std::fabs(last.q[24 + 22 + j - 1]), j0 = j;
+      EXPECT_TRUE(event_proven(m, a, last, z, T, j0, 0)) << "piece " << a.id << " stops at a multiplier";
+      ++proven;
+    } else if (a.stop_forward.rfind("cable ", 0) == 0) {
+      const int c = cable_in(a.stop_forward);
+      EXPECT_TRUE(event_proven(m, a, last, z, T, -1, c)) << "piece " << a.id << ": " << a.stop_forward;
+      EXPECT_FALSE(event_proven(m, a, last, z, T, -1, other_cable(c))) << "piece " << a.id;
+      ++proven;
+      ++refused;
+    }
+  }
+  EXPECT_GT(proven, 10);
+  EXPECT_GT(refused, 5);
+}

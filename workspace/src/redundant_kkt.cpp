@@ -100,10 +100,15 @@ class PieceTracer {
   std::deque<Start> queue_;
   int first_piece_ = 0;
   long refused_splits_ = 0, unlinked_ = 0, krawczyk_ = 0, certified_ = 0, soc_failures_ = 0;
+  long events_ = 0, events_certified_ = 0, shortened_ = 0;
   // The Krawczyk test of each vertex, run after the tracing (in parallel): the square system is
-  // rebuilt from (arc, vertex, axis).
+  // rebuilt from (arc, vertex, axis), KktFixed; an event vertex (where the piece starts, or stops
+  // at a multiplier or a bound) on its KktEvent instead: `zero` >= 0 the multiplier that vanishes,
+  // else `extra` >= 0 the constraint at its bound.
   struct Pending {
     int arc, vertex, axis;
+    int zero = -1, extra = -1;
+    bool event() const { return zero >= 0 || extra >= 0; }
   };
   std::vector<Pending> pending_;
 };
@@ -256,7 +261,8 @@ void PieceTracer<n>::follow(const Start& s) {
     for (double v : evaluate(fam, w)) r = std::max(r, std::isfinite(v) ? std::fabs(v) : INFINITY);
     return r;
   };
-  auto add_vertex = [&](const std::array<double, N>& w, int axis, bool certify, bool event = false) {
+  auto add_vertex = [&](const std::array<double, N>& w, int axis, bool certify, bool event = false, int zero = -1,
+                        int extra = -1) {
     Vertex v;
     v.x = w[F::X];
     v.y = w[F::Y];
@@ -267,7 +273,7 @@ void PieceTracer<n>::follow(const Start& s) {
     const bool ok = lambdas_ok(w, event) && h > 0.0;
     soc_failures_ += !(h > 0.0);
     signs.push_back(ok ? 1 : -1);
-    if (certify && opt_.certified) pending_.push_back({arc.id, int(arc.vertices.size()), axis});
+    if (certify && opt_.certified) pending_.push_back({arc.id, int(arc.vertices.size()), axis, zero, extra});
     arc.vertices.push_back(std::move(v));
   };
   auto finish = [&](const std::string& stop) {
@@ -278,7 +284,14 @@ void PieceTracer<n>::follow(const Start& s) {
     kkt_.push_back(signs);
     rep_.arcs.push_back(std::move(arc));
   };
-  add_vertex(u, 0, false, true);  // the event point (proven by verify/ on its own system, not here)
+  // The event point where the piece starts: the dropped constraint at its bound, or the added
+  // constraint's multiplier at 0 (KktEvent<n, k>, x and y free).
+  {
+    int zero = -1, extra = -1;
+    if (s.dropped >= 0) extra = s.dropped;
+    else if (s.added >= 0) zero = int(std::find(s.cables.begin(), s.cables.end(), s.added) - s.cables.begin());
+    add_vertex(u, 0, extra >= 0 || (zero >= 0 && zero < k), true, zero, extra);
+  }
   if (!t0) return finish("singular");
   double side = 1.0;
   {
@@ -369,13 +382,20 @@ void PieceTracer<n>::follow(const Start& s) {
         ev.sign_extra = cons_[ev_cons].sign;
       }
       const auto ue = refine(ev, u, un, ev_t);
+      if (!ue && h >= 4.0 * hmin) {
+        // Newton from the linear guess did not reach the event (a multiplier that falls steeply
+        // just before its zero, piece 72 of the COGIRO slice): a shorter step towards it.
+        h *= 0.25;
+        ++shortened_;
+        continue;
+      }
       if (!ue) {
         add_vertex(un, axis, true);
         rep_.notes.push_back("stationary piece " + std::to_string(arc.id) + ": an event near (" +
                              std::to_string(un[F::X]) + ", " + std::to_string(un[F::Y]) + ") did not refine");
         return finish("lost");
       }
-      add_vertex(*ue, axis, true, true);
+      add_vertex(*ue, axis, true, true, ev_lambda, ev_cons);
       std::vector<double> uv(ue->begin(), ue->end());
       const std::string here = " of arc " + std::to_string(arc.id);
       if (ev_lambda >= 0) {
@@ -499,8 +519,9 @@ void PieceTracer<n>::run() {
       if (!piece_end_at(nx.cables, nx.u[Q], nx.u[Q + 1])) dispatch(nx);
     }
   }
-  // Krawczyk at every vertex after the first (the event points are proven by verify/ on their
-  // own systems), on the square system with the coordinate of the vertex's step fixed.
+  // Krawczyk at every vertex: on the square system with the coordinate of the vertex's step fixed
+  // (KktFixed: a point of the piece), or at an event point on its KktEvent (x and y free: the
+  // point where the multiplier vanishes or the constraint reaches its bound, on the piece).
   std::vector<char> ok(pending_.size(), 0);
 #pragma omp parallel for schedule(dynamic) num_threads(std::max(1, opt_.threads)) if (opt_.threads > 1)
   for (int i = 0; i < int(pending_.size()); ++i) {
@@ -510,9 +531,20 @@ void PieceTracer<n>::run() {
     const std::vector<int>& cables = leading_.at(arc.id);
     auto prove = [&](auto fam) {
       using F = decltype(fam);
+      constexpr int k = F::L + 1;
       std::array<double, F::N> u{};
       for (int c = 0, j = 0; c < F::N; ++c) u[c] = c == F::X ? v.x : c == F::Y ? v.y : v.q[j++];
-      const KktFixed<n, F::L + 1> sys{fam, p.axis, p.axis == 0 ? v.x : v.y};
+      if (p.event()) {
+        KktEvent<n, k> ev;
+        ev.fam = fam;
+        ev.zero = p.zero;
+        if (p.zero < 0) {
+          ev.extra = cons_[p.extra].lim;
+          ev.sign_extra = cons_[p.extra].sign;
+        }
+        return verify_root<Interval>(ev, u).certified();
+      }
+      const KktFixed<n, k> sys{fam, p.axis, p.axis == 0 ? v.x : v.y};
       return verify_root<Interval>(sys, sys.reduce(u)).certified();
     };
     if constexpr (K - 1 >= 1)
@@ -523,6 +555,8 @@ void PieceTracer<n>::run() {
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     rep_.arcs[pending_[i].arc].vertices[pending_[i].vertex].certified = ok[i];
     certified_ += ok[i];
+    events_ += pending_[i].event();
+    events_certified_ += pending_[i].event() && ok[i];
   }
   krawczyk_ = long(pending_.size());
   long pieces = long(rep_.arcs.size()) - first_piece_, vertices = 0, by_k[3] = {0, 0, 0};
@@ -542,10 +576,14 @@ void PieceTracer<n>::run() {
   rep_.counts["stationary_refused_splits"] = refused_splits_;
   rep_.counts["stationary_unlinked"] = unlinked_;
   rep_.counts["stationary_second_order_failures"] = soc_failures_;
+  rep_.counts["stationary_event_vertices"] = events_;
+  rep_.counts["stationary_event_certified"] = events_certified_;
+  rep_.counts["stationary_shortened_event_steps"] = shortened_;
   rep_.notes.push_back(
       "stationary pieces (leading with fewer than n - 5 cables): from each split point of an arc (a multiplier through "
       "0) the border follows the KKT points with the other cables at T; vertices proven by Krawczyk one by one, "
-      "the second-order condition checked in floating point only");
+      "event points (start, multiplier, bound) on their KktEvent system (x and y free); the second-order condition "
+      "checked in floating point only");
 }
 
 }  // namespace

@@ -17,7 +17,12 @@
 //   - closure, another constraint's bound, Newton failing below step_min, or the step limits.
 // Each vertex is certified by Krawczyk (solvers/, outward-rounded Interval) on KktFixed over a
 // small box around the Newton point: a unique zero of the piece's equations (with its
-// multipliers) in that box. Nothing is proven between vertices here (verify/ does that).
+// multipliers) in that box; an event vertex (where the piece starts, where it stops at a
+// multiplier or at a bound) on its KktEvent instead, x and y free: the unique point of the piece
+// in its box where the multiplier vanishes or the constraint reaches its bound. A vertex not
+// proven so is written certified = false. Nothing is proven between vertices here (verify/ does
+// that). When Newton from the linear guess does not reach an event, the step towards it is cut
+// (by 4, down to step_min) before the piece is given up as "lost".
 // Vertex q = (q[3n], mu[2n + 6], lam[k - 1]); the arc's `leading` has the k cables.
 // Only tension constraints take part; the ideal-cable model is left alone (its border is made of
 // LP vertices with n - 5 cables at a bound).
