@@ -605,3 +605,33 @@ TEST(RedundantTrace, StationaryPieceEventsAreProvenOnTheirEventSystems) {
   EXPECT_GT(proven, 10);
   EXPECT_GT(refused, 5);
 }
+
+// The certified steps weigh the arc's rows from double second derivatives (balance_rows): the
+// powers of two must be the interval ones (balance_rows_interval, the definition), here at the
+// vertices of the float COGIRO trace's arcs, with either coordinate free.
+TEST(RedundantTrace, ArcRowWeightsFromDoublesAreTheIntervalOnes) {
+  const Report& rep = sagging();
+  const CdprModel m(calibrated());
+  long rows = 0;
+  for (const Arc& a : rep.arcs) {
+    if (a.leading.size() != 3) continue;
+    std::array<Limit, 3> lim;
+    for (int j = 0; j < 3; ++j) lim[j] = limit_of(a.leading[j], rep.slice.T);
+    for (std::size_t k = 0; k < a.vertices.size(); k += 7) {
+      const Vertex& v = a.vertices[k];
+      for (int axis : {0, 1}) {
+        const BorderSystem<8, 3> sys(m, lim, Eigen::Vector3d(v.x, v.y, rep.slice.z), axis);
+        std::array<double, 25> z;
+        std::copy(v.q.begin(), v.q.begin() + 24, z.begin());
+        z[24] = axis == 0 ? v.x : v.y;
+        std::vector<double> scale(25);
+        for (int c = 0; c < 25; ++c) scale[c] = std::max(std::fabs(z[c]), c % 3 == 2 || c == 24 ? 1.0 : 10.0);
+        const auto fast = catena::workspace::detail::balance_rows(sys, z, scale);
+        const auto exact = catena::workspace::detail::balance_rows_interval(sys, z, scale);
+        for (int r = 0; r < 25; ++r) EXPECT_EQ(fast.e[r], exact.e[r]) << "arc " << a.id << " vertex " << k << " row " << r;
+        rows += 25;
+      }
+    }
+  }
+  EXPECT_GT(rows, 2000);
+}

@@ -145,9 +145,9 @@ struct RowScaled {
 // powers of two): e_r = 2^-round(log2 g_r), g_r the row's second-derivative bound at z, floored at
 // 1e-3 of the largest (a linear row gets the largest weight, not an unbounded one). Any positive
 // weights are sound; these are only a good choice. Nothing to gain (all ones) when a bound is not
-// finite.
+// finite. This is the definition, from the interval bound over the point box.
 template <class S>
-RowScaled<S> balance_rows(const S& sys, const std::array<double, S::N>& z, const std::vector<double>& scale) {
+RowScaled<S> balance_rows_interval(const S& sys, const std::array<double, S::N>& z, const std::vector<double>& scale) {
   RowScaled<S> out{sys, {}};
   out.e.fill(1.0);
   std::array<Interval, S::N> X;
@@ -167,6 +167,73 @@ RowScaled<S> balance_rows(const S& sys, const std::array<double, S::N>& z, const
   if (!(big > 0.0)) return out;
   for (int r = 0; r < S::M; ++r) out.e[r] = std::exp2(-std::round(std::log2(std::max(g[r], 1e-3 * big))));
   return out;
+}
+
+template <class S>
+struct IsArcSystem : std::false_type {};
+template <int n, int k>
+struct IsArcSystem<BorderSystem<n, k>> : std::bool_constant<BorderSystem<n, k>::F == 1> {};
+
+// The same weights. For an arc (BorderSystem, one free coordinate) from the rows' second
+// derivatives at z in double, summed as hessian_row_bounds sums them (per cable, nested
+// Dual<double, 4>; the equilibrium rows over the cables): about 18 times cheaper than the interval
+// bound over the point box, a third of a certified step's time on COGIRO, and within ~1e-12 of it
+// (2.3e-12 at worst over the 73150 rows of the COGIRO arcs' vertices). The powers of two are then
+// the same, except where a row's log2 lies within 1e-6 of a rounding boundary: there, and where a
+// value is not finite, the interval weights are taken. Other systems: the interval weights.
+template <class S>
+RowScaled<S> balance_rows(const S& sys, const std::array<double, S::N>& z, const std::vector<double>& scale) {
+  if constexpr (!IsArcSystem<S>::value) {
+    return balance_rows_interval(sys, z, scale);
+  } else {
+    constexpr int N = S::N, M = S::M, n = (N - 1) / 3, k = M - 2 * n - 6, Q = 3 * n;
+    std::array<double, N> d;
+    for (int c = 0; c < N; ++c) {
+      const double v = c < int(scale.size()) ? scale[c] : 1.0;
+      d[c] = (v > 0.0 && std::isfinite(v)) ? std::exp2(std::round(std::log2(v))) : 1.0;
+    }
+    using D1 = Dual<double, 4>;
+    using D2 = Dual<D1, 4>;
+    const CdprModel& m = *sys.model;
+    auto weighted = [](const D2& t, const std::array<double, 4>& w) {
+      double s = 0.0;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) s += w[a] * w[b] * std::fabs(t.v[a].v[b]);
+      return s;
+    };
+    std::array<D2, 3> p = {D2(sys.C.x()), D2(sys.C.y()), D2(sys.C.z())};
+    p[sys.free_axis] = D2::variable(D1::variable(z[Q], 3), 3);
+    std::array<D2, Q> q;
+    std::array<double, M> g{};
+    double wrench[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int i = 0; i < n; ++i) {
+      for (int c = 0; c < 3; ++c) q[3 * i + c] = D2::variable(D1::variable(z[3 * i + c], c), c);
+      D2 t[8];
+      m.cable_terms(i, q[3 * i], q[3 * i + 1], q[3 * i + 2], p[0], p[1], p[2], t);
+      const std::array<double, 4> w = {d[3 * i], d[3 * i + 1], d[3 * i + 2], d[Q]};
+      g[2 * i] = weighted(t[0], w);
+      g[2 * i + 1] = weighted(t[1], w);
+      for (int r = 0; r < 6; ++r) wrench[r] += weighted(t[2 + r], w);
+    }
+    for (int r = 0; r < 6; ++r) g[2 * n + r] = std::fabs(1.0 / m.weight()) * wrench[r];
+    for (int j = 0; j < k; ++j) {
+      const int c = sys.limits[j].cable;
+      g[2 * n + 6 + j] = weighted(m.limit_residual(sys.limits[j], q.data()), {d[3 * c], d[3 * c + 1], d[3 * c + 2], 0.0});
+    }
+    double big = 0.0;
+    for (double v : g) {
+      if (!(v >= 0.0) || !std::isfinite(v)) return balance_rows_interval(sys, z, scale);
+      big = std::max(big, v);
+    }
+    if (!(big > 0.0)) return balance_rows_interval(sys, z, scale);
+    RowScaled<S> out{sys, {}};
+    for (int r = 0; r < M; ++r) {
+      const double l = std::log2(std::max(g[r], 1e-3 * big));
+      if (!(std::fabs(l - std::floor(l) - 0.5) > 1e-6)) return balance_rows_interval(sys, z, scale);
+      out.e[r] = std::exp2(-std::round(l));
+    }
+    return out;
+  }
 }
 
 // The Kantorovich test of an arc (certified_step: kantorovich(balance_rows(BorderSystem<n, n - 5>))
