@@ -287,8 +287,12 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
   }();
   EXPECT_EQ(v.by_kind.at("vertex").first, 2);
   for (const auto& it : v.items)
-    if (it.kind == "vertex") EXPECT_LE(it.radius, 1e-8);  // the pose is still pinned to 1e-8 m
-  {  // Fz_6 off by 1e-6 N (a thousandth of itself): refused, the box is still tight.
+    if (it.kind == "vertex") {
+      EXPECT_LE(it.radius, 1e-8);     // the pose is still pinned to 1e-8 m
+      EXPECT_EQ(it.tolerance, 1e-9);  // at the tolerance asked for
+    }
+  {  // Fz_6 off by 1e-6 N (a thousandth of itself): refused, the box is still tight (also with the
+     // retry in a box of 1e-8).
     Report t = r;
     t.arcs[0].vertices[0].q[16] += 1e-6;
     EXPECT_EQ(verify_report(t).by_kind.at("vertex").first, 1);

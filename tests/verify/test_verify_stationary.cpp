@@ -5,9 +5,18 @@
 // multipliers 0.15 / 0.85: the pose), the vertices are Newton points of the family with y
 // fixed at 2.27, 2.275, 2.28. Verify re-proves vertices, pieces and the border item (lambda > 0
 // over every tube); tampered copies are refused.
+//
+// Event ends, from a tracer report (data/cogiro_stationary_piece70.json, cut from a certified
+// calibrated trace, z = 2 m, T = 470 N): stationary piece 70 (cable 2 alone at T) between the
+// piece with cables 1 and 2 (vertex 0: cable 1 at T) and the one with cables 2 and 3 (vertex 8:
+// cable 3 at T). There the side condition H_j < T^2 of the third cable cannot hold strictly: the
+// end vertices are proven on KktEvent<8, 1> with H_j = T^2, and the end pieces prove H_j < T^2
+// up to them by monotonicity.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "catena/robots/kkt_systems.hpp"
 #include "catena/robots/redundant.hpp"
@@ -156,6 +165,57 @@ TEST(VerifyStationary, TamperedCopiesAreRefused) {
     r.arcs[0].vertices[0].q.resize(24);
     const VerificationResult v = verify_report(r);
     EXPECT_NE(find(v, "vertex", 0).reason.find("needs q, mu and lambda"), std::string::npos);
+  }
+}
+
+Report piece70() {
+  std::ifstream in(std::string(CATENA_SOURCE_DIR) + "/tests/verify/data/cogiro_stationary_piece70.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return workspace::report_from_json_text(ss.str());
+}
+
+TEST(VerifyStationary, EventEndsOfAPieceAreCertified) {
+  const Report r = piece70();
+  ASSERT_EQ(r.arcs.size(), 1u);
+  ASSERT_EQ(r.arcs[0].leading.size(), 1u);
+  ASSERT_EQ(r.arcs[0].vertices.size(), 9u);
+  const VerificationResult v = verify_report(r);
+  for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.index << ": " << it.reason;
+  EXPECT_EQ(v.by_kind.at("vertex").first, 9);
+  EXPECT_EQ(v.by_kind.at("piece").first, 8);
+  EXPECT_EQ(v.by_kind.at("border").first, 1);
+  // The ends are events: one more cable at T, as the equation of the event system.
+  EXPECT_NE(find(v, "vertex", 0).note.find("H_1 < T^2 at its bound"), std::string::npos) << find(v, "vertex", 0).note;
+  EXPECT_NE(find(v, "vertex", 8).note.find("H_3 < T^2 at its bound"), std::string::npos) << find(v, "vertex", 8).note;
+  for (int k = 1; k < 8; ++k) EXPECT_EQ(find(v, "vertex", k).note, "") << k;
+}
+
+TEST(VerifyStationary, TamperedEventEndsAreRefused) {
+  // Point items only (a refused vertex refuses its pieces by the link, tested above).
+  const Report base = piece70();
+  VerifyOptions o;
+  o.pieces = false;
+  {  // the end vertex 10 micrometres off the event
+    Report r = base;
+    r.arcs[0].vertices[8].y += 1e-5;
+    const VerificationResult v = verify_report(r, o);
+    EXPECT_FALSE(find(v, "vertex", 8).certified);
+    for (int k = 0; k < 8; ++k) EXPECT_TRUE(find(v, "vertex", k).certified) << k;
+  }
+  {  // Fx_3 at the end off in its 6th digit: the event's numbers no longer solve its system
+    Report r = base;
+    r.arcs[0].vertices[8].q[3 * 2] *= 1.0 + 1e-5;  // Fx_3
+    const VerificationResult v = verify_report(r, o);
+    EXPECT_FALSE(find(v, "vertex", 8).certified);
+    EXPECT_TRUE(find(v, "vertex", 7).certified);
+    EXPECT_TRUE(find(v, "vertex", 0).certified);
+  }
+  {  // a wrong cable at T: no vertex, end or not, is proven
+    Report r = base;
+    r.arcs[0].leading[0].cable = 3;  // cable 3 alone at T: every vertex off its system
+    const VerificationResult v = verify_report(r, o);
+    for (int k = 0; k < 9; ++k) EXPECT_FALSE(find(v, "vertex", k).certified) << k;
   }
 }
 

@@ -162,6 +162,7 @@ struct PointBox {
   std::string reason;
   Box<I, NU> box{};
   double radius = 0.0, radius_q = 0.0;
+  double tolerance = 0.0;  // the relative box radius at which it was proven
 };
 
 // The box around each reported number: `tolerance` relative to its magnitude, but to at least 1
@@ -169,10 +170,19 @@ struct PointBox {
 // on a nearly slack cable) would otherwise get a box of 1e-12, narrower than the rounding of the
 // other reported numbers propagates to it, and a correct vertex would be refused.
 template <int N>
-std::array<double, N> radii(const Context& ctx, const std::array<double, N>& c) {
+std::array<double, N> radii(const Context& ctx, const std::array<double, N>& c, double tolerance) {
   std::array<double, N> R;
-  for (int k = 0; k < N; ++k) R[k] = ctx.tol(std::max(std::fabs(c[k]), 1.0));
+  for (int k = 0; k < N; ++k) R[k] = tolerance * std::max(std::fabs(c[k]), 1.0) + ctx.opt.absolute;
   return R;
+}
+
+// The relative box radii a point item is tried at: the tolerance, then ten times larger up to
+// max_tolerance (a reported value rounded a little coarser than the tolerance, e.g. a crossing
+// refined less tightly than the tracer's vertices, is still proven; the radius used is reported).
+inline std::vector<double> tolerances(const Context& ctx) {
+  std::vector<double> t{ctx.opt.tolerance};
+  while (t.size() < 8 && t.back() * 10.0 <= ctx.opt.max_tolerance * (1.0 + 1e-9)) t.push_back(t.back() * 10.0);
+  return t;
 }
 
 inline std::string reason_of(Outcome o) {
@@ -193,11 +203,24 @@ PointBox<I, NU> certify_point(const Context& ctx, const Sys& sys, const std::arr
   std::array<double, Sys::N> c;
   for (int k = 0, j = 0; k < NU; ++k)
     if (k != P) c[j++] = w[k];
-  const auto pr = point_test<I>(sys, c, radii<Sys::N>(ctx, c), ctx.method);
+  PointResult<I, Sys::N> pr;
+  for (double t : tolerances(ctx)) {
+    pr = point_test<I>(sys, c, radii<Sys::N>(ctx, c, t), ctx.method);
+    if (pr.outcome == Outcome::certified) {
+      out.tolerance = t;
+      break;
+    }
+    if (out.reason.empty()) out.reason = reason_of(pr.outcome);  // at the tolerance asked for
+  }
   if (pr.outcome != Outcome::certified) {
-    out.reason = reason_of(pr.outcome);
+    if (ctx.opt.max_tolerance > ctx.opt.tolerance) {
+      char b[64];
+      std::snprintf(b, sizeof b, " (also at box radii up to %g)", tolerances(ctx).back());
+      out.reason += b;
+    }
     return out;
   }
+  out.reason.clear();
   for (int k = 0, j = 0; k < NU; ++k) {
     if (k == P) {
       out.box[k] = I(w[k]);

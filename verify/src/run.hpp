@@ -8,6 +8,7 @@
 
 #include "catena/robots/kkt_systems.hpp"
 #include "items.hpp"
+#include "multipliers.hpp"
 
 namespace catena::verify::detail {
 
@@ -30,6 +31,9 @@ struct Runner {
     double radius = 0.0;  // |true - reported| in x, y
     std::vector<I> box;  // family layout (3n + 2, or 38 on a singular curve)
     std::vector<double> w;
+    // A stationary piece's end vertex proven as an event with one more constraint at its bound
+    // (KktEvent, zero < 0): that constraint, which the adjacent piece proves monotone.
+    std::optional<Limit> event;
   };
   std::vector<std::vector<VertexState>> vstate;
 
@@ -202,10 +206,14 @@ struct Runner {
     }
     if constexpr (n > 6)
       if (info.stationary) {
-        if (info.stationary == 1)
+        const bool end = k == 0 || k + 1 == a.vertices.size();
+        if (info.stationary == 1) {
           stationary_vertex(info.st1, v, it, st, info.limits);
-        else
+          if (!it.certified && end) stationary_event(info.st1, v, it, st, info.limits);
+        } else {
           stationary_vertex(info.st2, v, it, st, info.limits);
+          if (!it.certified && end) stationary_event(info.st2, v, it, st, info.limits);
+        }
         return it;
       }
     std::array<double, ArcFam::N> w;
@@ -270,15 +278,92 @@ struct Runner {
     finish_point(it, pb, lim, st, w);
   }
 
+  // A stationary piece's end vertex that the plain test refuses: where the piece meets an arc or a
+  // piece with one more constraint at its bound (another cable at T: the side condition H_j < T^2
+  // cannot hold strictly there), or one with one cable less (a multiplier reaches 0). The vertex
+  // is then a zero of KktEvent<n, k> (that constraint, or lambda_j = 0, as the last equation; x
+  // and y free: square), the other side conditions strict. Floating point only picks the
+  // candidate equations (a constraint or a multiplier within 1e-6 of zero at the reported
+  // point); the interval test is the proof.
+  template <class Fam>
+  void stationary_event(const Fam& fam, const workspace::Vertex& v, ItemResult& it, VertexState& st,
+                        const std::vector<Limit>& lim) {
+    constexpr int NU = Fam::N, kk = Fam::L + 1;
+    if (v.q.size() != std::size_t(NU - 2)) return;
+    std::array<double, NU> w;
+    std::copy(v.q.begin(), v.q.begin() + Fam::Q, w.begin());
+    w[Fam::X] = v.x;
+    w[Fam::Y] = v.y;
+    std::copy(v.q.begin() + Fam::Q, v.q.end(), w.begin() + Fam::MU);
+    if (!finite_all(w)) return;
+    struct Candidate {
+      double r;
+      std::optional<Limit> extra;  // or a multiplier
+      int zero;
+    };
+    std::vector<Candidate> cands;
+    for (const SliceConstraint& sc : ctx.constraints) {
+      bool mine = false;
+      for (const Limit& l : lim) mine = mine || same_limit(l, sc.lim);
+      const double r = std::fabs(ctx.model.limit_residual(sc.lim, w.data()));
+      if (!mine && r <= 1e-6) cands.push_back({r, sc.lim, -1});
+    }
+    const auto lam = kkt_lambdas_of<n, kk>(w.data() + Fam::LAM);
+    for (int j = 0; j < kk; ++j)
+      if (std::fabs(lam[j]) <= 1e-6) cands.push_back({std::fabs(lam[j]), std::nullopt, j});
+    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.r < b.r; });
+    const std::string plain = it.reason;
+    for (const Candidate& c : cands) {
+      KktEvent<n, kk> ev;
+      ev.fam = fam;
+      ev.zero = c.zero;
+      if (c.extra) {
+        ev.extra = *c.extra;
+        ev.sign_extra = -ctx.inside_sign(*c.extra);
+      }
+      auto pb = certify_point<I, NU>(ctx, ev, w, -1, kQ);
+      if (pb.certified) {
+        pb.radius = 0.0;
+        for (int j : {Fam::X, Fam::Y})
+          pb.radius = std::max(pb.radius, static_cast<double>(mag(pb.box[j] - I(w[j]))));
+      }
+      std::vector<Limit> skip = lim;
+      if (c.extra) skip.push_back(*c.extra);
+      ItemResult trial = it;
+      trial.reason.clear();
+      VertexState ts;
+      finish_point(trial, pb, skip, ts, w);
+      if (!trial.certified) continue;
+      trial.note = "event vertex on KktEvent<" + std::to_string(n) + ", " + std::to_string(kk) + ">, x and y free: " +
+                   (c.extra ? ctx.name_of(*c.extra) + " at its bound" : "lambda_" + std::to_string(c.zero + 1) + " = 0") +
+                   (trial.note.empty() ? "" : "; " + trial.note);
+      ts.event = c.extra;
+      it = trial;
+      st = ts;
+      return;
+    }
+    it.reason = plain + (cands.empty() ? "" : " (and not proven as an event vertex either)");
+  }
+
+  // A point proven only in a box larger than the tolerance asked for says so.
+  void note_tolerance(ItemResult& it) const {
+    if (!(it.tolerance > ctx.opt.tolerance)) return;
+    char b[96];
+    std::snprintf(b, sizeof b, "proven at box radius %g (relative), not at %g", it.tolerance, ctx.opt.tolerance);
+    it.note += (it.note.empty() ? "" : "; ") + std::string(b);
+  }
+
   template <int NU, std::size_t NW>
   void finish_point(ItemResult& it, const PointBox<I, NU>& pb, const std::vector<Limit>& skip, VertexState& st,
                     const std::array<double, NW>& w) {
     it.radius = pb.radius;
     it.radius_q = pb.radius_q;
+    it.tolerance = pb.tolerance;
     if (!pb.certified) {
       it.reason = pb.reason;
       return;
     }
+    note_tolerance(it);
     const std::string side = side_conditions<I>(ctx, pb.box.data(), skip);
     if (!side.empty()) {
       it.reason = side;
@@ -415,10 +500,12 @@ struct Runner {
     const auto pb = certify_point<I, CrossSys::N>(ctx, sys, w, -1, 2 * kQ);
     it.radius = pb.radius;
     it.radius_q = pb.radius_q;
+    it.tolerance = pb.tolerance;
     if (!pb.certified) {
       it.reason = pb.reason;
       return it;
     }
+    note_tolerance(it);
     for (int s = 0; s < 2; ++s) {
       const std::string side = side_conditions<I>(ctx, pb.box.data() + s * kQ, s == 0 ? la : lb);
       if (!side.empty()) {
@@ -538,23 +625,6 @@ struct Runner {
     std::vector<Tube<I, NU>> tubes;
   };
 
-  // F(., s) has exactly one zero in a box holding both enclosures ea and eb (Krawczyk at s): the
-  // zeros that they enclose are the same.
-  template <class Fam>
-  bool one_zero_holding(const Fam& fam, int P, const Box<I, Fam::N>& ea, const Box<I, Fam::N>& eb, double s) const {
-    constexpr int NU = Fam::N;
-    const FixedParameter<Fam> sys{&fam, P, s};
-    std::array<double, NU - 1> c, R;
-    for (int k = 0, j = 0; k < NU; ++k) {
-      if (k == P) continue;
-      const double lo = std::min(lo_of(ea[k]), lo_of(eb[k])), hi = std::max(hi_of(ea[k]), hi_of(eb[k]));
-      c[j] = 0.5 * (lo + hi);
-      R[j] = rounding::mul_up(1.0 + 1e-6, std::max(rounding::sub_up(hi, c[j]), rounding::sub_up(c[j], lo)));
-      ++j;
-    }
-    return point_test<I>(sys, c, R, ctx.method).outcome == Outcome::certified;
-  }
-
   template <class Fam>
   ItemResult piece_of(const Fam& fam, std::size_t ai, std::size_t k, const std::vector<Limit>& leading,
                       PieceTubes<Fam::N>* keep = nullptr) {
@@ -609,8 +679,9 @@ struct Runner {
     const workspace::EndPoint* el = end_point_at(a, a_first ? k : k + 1);
     const workspace::EndPoint* eh = end_point_at(a, a_first ? k + 1 : k);
     // (On a singular curve the end-point is a fold end: its one constraint.)
-    const std::optional<Limit> lim_l = el ? other_limit(*el, leading) : std::nullopt;
-    const std::optional<Limit> lim_h = eh ? other_limit(*eh, leading) : std::nullopt;
+    // (At a stationary piece's event vertex: the event's constraint.)
+    const std::optional<Limit> lim_l = el ? other_limit(*el, leading) : (a_first ? A : B).event;
+    const std::optional<Limit> lim_h = eh ? other_limit(*eh, leading) : (a_first ? B : A).event;
     int splits = 0;
     for (std::size_t i = 0; i < ts.size();) {
       const Tube<I, NU>& t = ts[i];
@@ -726,21 +797,19 @@ struct Runner {
       if (needs_border(ai)) {
         PieceTubes<ArcFam::N> keep;
         ItemResult it = piece_of(info.arc, ai, k, info.limits, &keep);
-        psigns[ai][k] = it.certified ? kkt_piece(info, keep) : PieceSigns{false, "piece " + std::to_string(k) + " is not certified"};
+        psigns[ai][k] = it.certified ? arc_signs(info, keep) : PieceSigns{false, "piece " + std::to_string(k) + " is not certified"};
         return it;
       }
     return piece_of(info.arc, ai, k, info.limits);
   }
 
   // ---- the multipliers along an arc (n > 6) ------------------------------------------------
-  // KktFamily<n, n - 5> (robots/kkt_systems.hpp): the arc's equations and the stationarity of
-  // min over the IK variety of max_j v_j, v_j = -inside_j * limit residual_j (<= 0 inside),
-  // with the multipliers lambda (sum 1) and mu among the unknowns. Its tubes enclose lambda over
-  // the piece. They are the arc's own curve: at the first tube's start the KKT enclosure
-  // (projected on (q, x, y)) lies in the uniqueness region of the arc's first tube, so both curves
-  // agree there; wherever they agree the arc tube's uniqueness region is a neighbourhood of the
-  // arc's point, so by continuity (linked tubes on both sides) they agree on a relatively open
-  // and closed, hence the whole, parameter interval.
+  // The stationarity of min over the IK variety of max_j v_j, v_j = -inside_j * limit residual_j
+  // (<= 0 inside), as KktFamily<n, n - 5> writes it (robots/kkt_systems.hpp), multipliers lambda
+  // (sum 1) and mu. On an arc of n - 5 constraints it is linear in (mu, lambda) given (q, X), so
+  // its solution over each arc tube's enclosure encloses lambda along the arc's own curve
+  // (arc_signs, multipliers.hpp). On a stationary piece (k < n - 5) lambda is among the unknowns
+  // of the piece's own family KktFamily<n, k>, whose tubes enclose it (add_signs).
   static constexpr int kK = n - 5;
   using KktFam = KktFamily<n, (n > 6 ? n - 5 : 1)>;
   static constexpr int kNK = KktFam::N;
@@ -827,55 +896,148 @@ struct Runner {
     ps.done = true;
   }
 
-  PieceSigns kkt_piece(const ArcInfo& info, const PieceTubes<ArcFam::N>& pt) {
+  // Per piece of an arc of n - 5 constraints: lambda over each tube's part within the piece, from
+  // the linear stationarity system over the tube's enclosure (multipliers.hpp). A part where no
+  // sign is proven (a lambda_j straddling 0, or no contraction) is halved, the tube's enclosure
+  // over a sub-range being centre(S_sub) + [-b, b], up to kSignDepth times; a part still
+  // undecided gets d lambda / ds over it and lambda at its two ends (for a split end).
+  static constexpr int kSignDepth = 6;
+
+  PieceSigns arc_signs(const ArcInfo& info, const PieceTubes<ArcFam::N>& pt) const {
     PieceSigns ps;
     ps.P = pt.P;
     if constexpr (n > 6) {
-      const KktFam kf = kkt_family(info);
-      const int P = pt.P;
-      const auto s0 = solve_at(kf, P, pt.w0[P], kkt_start<n, kK>(kf, pt.w0.data(), pt.w0[ArcFam::X], pt.w0[ArcFam::Y]));
-      const auto s1 = solve_at(kf, P, pt.w1[P], kkt_start<n, kK>(kf, pt.w1.data(), pt.w1[ArcFam::X], pt.w1[ArcFam::Y]));
-      if (!s0 || !s1) {
-        ps.reason = "Newton found no KKT point (multipliers) at the ends of a piece";
-        return ps;
+      const ArcMultipliers<I, n> am{kkt_family(info)};
+      for (const auto& t : pt.tubes) {
+        const double s0 = std::max(t.s0, pt.lo), s1 = std::min(t.s1, pt.hi);
+        if (!(s0 < s1)) continue;  // beyond the piece's vertices (covered by the next piece)
+        part_signs(am, info.arc, t, s0, s1, 0, ps);
       }
-      std::vector<Tube<I, kNK>> kt;
-      if (!tubes(kf, P, *s0, *s1, 0, kt)) {
-        ps.reason = "no tube of the KKT family encloses a piece after " + std::to_string(ctx.opt.max_bisections) +
-                    " bisections";
-        return ps;
-      }
-      for (std::size_t i = 0; i + 1 < kt.size(); ++i)
-        if (!linked(kf, kt[i], kt[i + 1], kt[i].s1)) {
-          ps.reason = "consecutive KKT tubes are not proven to hold one curve point";
-          return ps;
-        }
-      // The common point: the KKT curve at the start of its first tube is the arc's point there.
-      const Box<I, kNK> e = kt.front().at(kt.front().s0);
-      Box<I, ArcFam::N> b;
-      for (int j = 0; j < ArcFam::N; ++j) b[j] = e[j];
-      if (!pt.tubes.front().holds(b) && !one_zero_holding(info.arc, P, pt.tubes.front().at(kt.front().s0), b, kt.front().s0)) {
-        ps.reason = "the KKT tube is not proven to follow the arc's curve";
-        return ps;
-      }
-      add_signs<(n > 6 ? n - 5 : 1)>(ps, kt, pt.lo, pt.hi, P);
+      ps.done = true;
     }
     return ps;
   }
 
+  template <class AM>
+  static std::optional<Box<I, AM::C>> multipliers_over(const AM& am, const Box<I, ArcFam::N>& u,
+                                                      std::optional<IntervalLinear<I, AM::C>>* keep = nullptr) {
+    const auto L = am.linear(u.data());
+    IntervalLinear<I, AM::C> sol(L.A);
+    auto m = sol.solve(L.b);
+    if (keep) keep->emplace(std::move(sol));
+    return m;
+  }
+
+  // du / ds over the box u of the arc's curve: J_u du = -F_s, solved over u (IntervalLinear), within
+  // the tube's own derivative box.
+  static Box<I, ArcFam::N> curve_rate(const ArcFam& fam, const Tube<I, ArcFam::N>& t, const Box<I, ArcFam::N>& u) {
+    constexpr int M = ArcFam::M, NU = ArcFam::N;
+    const int P = t.P;
+    Box<I, M> f;
+    IMat<I, M, NU> J;
+    enclose_with_jacobian(fam, u, f, J);
+    IMat<I, M, M> Ju;
+    Box<I, M> rhs;
+    for (int i = 0; i < M; ++i) {
+      rhs[i] = -J[i][P];
+      for (int k = 0, j = 0; k < NU; ++k)
+        if (k != P) Ju[i][j++] = J[i][k];
+    }
+    Box<I, NU> du = t.derivative;
+    if (const auto d = IntervalLinear<I, M>(Ju).solve(rhs))
+      for (int k = 0, j = 0; k < NU; ++k) {
+        if (k == P) continue;
+        const I both = intersect(du[k], (*d)[j]);
+        du[k] = both.is_empty() ? (*d)[j] : both;
+        ++j;
+      }
+    return du;
+  }
+
+  template <class AM>
+  static void part_signs(const AM& am, const ArcFam& fam, const Tube<I, ArcFam::N>& t, double s0, double s1, int depth,
+                         PieceSigns& ps) {
+    constexpr int kk = AM::k;
+    const int P = t.P, Tc = P == ArcFam::X ? ArcFam::Y : ArcFam::X;
+    Box<I, ArcFam::N> u = t.centre(I(s0, s1));
+    for (int j = 0; j < ArcFam::N; ++j)
+      if (j != P) u[j] = u[j] + I(-t.b[j], t.b[j]);
+    std::optional<IntervalLinear<I, AM::C>> sol;
+    const auto m = multipliers_over(am, u, &sol);
+    bool decided = false;
+    std::array<I, kk> lam{};
+    if (m) {
+      lam = AM::lambdas(*m);
+      bool pos = true, neg = false;
+      for (int j = 0; j < kk; ++j) {
+        pos = pos && lo_of(lam[j]) > 0.0;
+        neg = neg || hi_of(lam[j]) < 0.0;
+      }
+      decided = pos || neg;
+    }
+    if (!decided && depth < kSignDepth) {
+      const double sm = 0.5 * (s0 + s1);
+      if (s0 < sm && sm < s1) {
+        part_signs(am, fam, t, s0, sm, depth + 1, ps);
+        part_signs(am, fam, t, sm, s1, depth + 1, ps);
+        return;
+      }
+    }
+    TubeSigns ts;
+    ts.count = kk;
+    ts.s0 = s0;
+    ts.s1 = s1;
+    ts.length = (s1 - s0) * std::sqrt(1.0 + t.g[Tc] * t.g[Tc]);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < kk; ++j) {
+      ts.lo[j] = m ? lo_of(lam[j]) : -inf;
+      ts.hi[j] = m ? hi_of(lam[j]) : inf;
+      ts.dlo[j] = ts.start_lo[j] = ts.end_lo[j] = -inf;
+      ts.dhi[j] = ts.start_hi[j] = ts.end_hi[j] = inf;
+    }
+    if (m && !decided) {
+      // d m / ds = A^-1 (-(d rows / ds)), u' enclosed over the part.
+      const Box<I, ArcFam::N> du = curve_rate(fam, t, u);
+      Box<I, AM::C> w = am.rate(u.data(), du.data(), *m);
+      for (auto& x : w) x = -x;
+      if (const auto dm = sol->solve(w)) {
+        const auto dl = AM::lambdas(*dm);
+        I dsum(0.0);
+        for (int j = 1; j < kk; ++j) dsum = dsum + dl[j];
+        for (int j = 0; j < kk; ++j) {
+          const I d = j == 0 ? -dsum : dl[j];  // lambda_1 = 1 - sum lam: its rate is -sum
+          ts.dlo[j] = lo_of(d);
+          ts.dhi[j] = hi_of(d);
+        }
+      }
+      const auto a = multipliers_over(am, t.at(s0)), b = multipliers_over(am, t.at(s1));
+      if (a && b) {
+        const auto la = AM::lambdas(*a), lb = AM::lambdas(*b);
+        for (int j = 0; j < kk; ++j) {
+          ts.start_lo[j] = lo_of(la[j]);
+          ts.start_hi[j] = hi_of(la[j]);
+          ts.end_lo[j] = lo_of(lb[j]);
+          ts.end_hi[j] = hi_of(lb[j]);
+        }
+      }
+    }
+    ps.tubes.push_back(ts);
+  }
+
   // ---- the border item (n > 6) -------------------------------------------------------------
-  // The multipliers over every tube of every piece (kkt_piece). Per tube: "outer" when every
-  // lambda_j is proven > 0 (the margin of this sheet of the IK variety is T there, to first
-  // order: a KKT point of the min-max), "inside" when one lambda_j is proven < 0 (the multipliers
-  // are unique, the KKT Jacobian being nonsingular over the tube, so by Gordan's alternative a
-  // direction along the variety lowers every active v_j: the margin is < T, the pose strictly
-  // inside as far as these constraints go), else undecided. An "outer" arc is certified when
-  // every tube is outer; at an end whose stop is "split" (one multiplier reaches 0 there), the end
-  // tube may instead prove that multiplier monotone (d lambda / ds of one sign: a simple zero),
-  // increasing into the arc and positive at the tube's inner end: then it is positive on the arc
+  // The multipliers over every tube part of every piece (arc_signs; add_signs on a stationary
+  // piece). Per part: "outer" when every lambda_j is proven > 0 (the margin of this sheet of the
+  // IK variety is T there, to first order: a KKT point of the min-max), "inside" when one lambda_j
+  // is proven < 0 (the multipliers are unique, the stationarity system being proven nonsingular
+  // over the part, so by Gordan's alternative a direction along the variety lowers every active
+  // v_j: the margin is < T, the pose strictly inside as far as these constraints go), else
+  // undecided. An "outer" arc is certified when every part is outer; at an end whose stop is
+  // "split" (or "multiplier" on a stationary piece: one multiplier reaches 0 there), the end part
+  // may instead prove that multiplier monotone (d lambda / ds of one sign: a simple zero),
+  // increasing into the arc and positive at the part's inner end: then it is positive on the arc
   // up to its zero, which lies within the reported length of the end vertex (from the
   // enclosure of lambda_j there and the derivative bound). An "interior" arc is certified when
-  // every tube is inside. A "mixed" arc is not certified (its sign change lies in some tube);
+  // every part is inside. A "mixed" arc is not certified (its sign change lies in some part);
   // the item says how much of it is proven outer and inside.
   ItemResult border_item(std::size_t ai) const {
     const workspace::Arc& a = rep.arcs[ai];
@@ -940,8 +1102,11 @@ struct Runner {
         continue;
       }
       // A split end: the first tube of the arc (stop_backward) or the last (stop_forward).
-      const bool at_first = i == 0 && a.stop_backward == "split";
-      const bool at_last = i + 1 == seq.size() && a.stop_forward == "split";
+      // (Or, on a stationary piece, an end where it meets the piece of one cable less: a
+      // multiplier reaches 0 there too.)
+      auto vanishes = [&](const std::string& stop) { return stop == "split" || (info.stationary && stop == "multiplier"); };
+      const bool at_first = i == 0 && vanishes(a.stop_backward);
+      const bool at_last = i + 1 == seq.size() && vanishes(a.stop_forward);
       if (claim_outer && (at_first || at_last)) {
         // Along the arc towards that end: the end is s1 of the tube when (at_last and forward) or
         // (at_first and backward).
@@ -969,8 +1134,9 @@ struct Runner {
           outer += t.length;
           char b[256];
           std::snprintf(b, sizeof b,
-                        "split end at vertex %zu: %s decreases monotonically (simple zero) to 0 within %.3g m "
+                        "%s end at vertex %zu: %s decreases monotonically (simple zero) to 0 within %.3g m "
                         "(in %s) of the vertex, positive before",
+                        (at_last ? a.stop_forward : a.stop_backward).c_str(),
                         at_last ? a.vertices.size() - 1 : std::size_t(0), which.c_str(), eps,
                         psigns[ai][at_last ? psigns[ai].size() - 1 : 0].P == ArcFam::X ? "x" : "y");
           split_note += (split_note.empty() ? "" : "; ") + std::string(b);
@@ -981,12 +1147,15 @@ struct Runner {
     }
     char b[320];
     std::snprintf(b, sizeof b,
-                  "multipliers over %zu tubes, %.4g m of chord: all lambda > 0 over %.4g m, a lambda < 0 over %.4g m, "
+                  "multipliers over %zu tube parts, %.4g m of chord: all lambda > 0 over %.4g m, a lambda < 0 over %.4g m, "
                   "undecided over %.4g m",
                   seq.size(), total, outer, inside, undecided);
     std::string summary = b;
     if (!split_note.empty()) summary += "; " + split_note;
-    if (info.stationary) summary += "; second-order condition not proven";
+    if (info.stationary)
+      summary += "; second-order condition not proven";
+    else
+      summary += "; lambda by Krawczyk on the stationarity system (linear in the multipliers) over the arc's tubes";
     const bool ok = claim_outer ? inside == 0.0 && undecided == 0.0
                   : a.border == "interior" ? outer == 0.0 && undecided == 0.0
                                            : false;

@@ -66,6 +66,8 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
   if (options.precision != 53 && (options.precision < 53 || options.precision > 4096))
     throw InputError("unknown precision " + std::to_string(options.precision) + " (53, or MPFR bits from 54 to 4096, e.g. 113, 256)");
   if (!(options.tolerance > 0.0) || !(options.absolute >= 0.0)) throw InputError("the tolerance must be positive");
+  if (!(options.max_tolerance > 0.0 && options.max_tolerance < 1.0))
+    throw InputError("the largest retry tolerance must lie in (0, 1)");
   const Robot robot = robot_for_report(report, options);
   detail::Context ctx;
   ctx.report = &report;
@@ -129,6 +131,7 @@ nlohmann::json to_json(const VerificationResult& r) {
               {"radius_q", it.radius_q},
               {"x", it.x},
               {"y", it.y}};
+    if (it.tolerance > 0.0) j["tolerance"] = it.tolerance;
     if (it.kind == "piece" || it.kind == "arc") {
       j["hausdorff"] = it.hausdorff;
       j["boxes"] = it.boxes;

@@ -3,8 +3,10 @@
 //   verify_report(report, options) -> VerificationResult
 //     For every item of the report (arc vertices, end-points, crossings, singular points) a box
 //     around the reported numbers (pose and IK unknowns, radius `tolerance` relative to each
-//     number, at least to 1) and a proof, in outward-rounded intervals (precision 53: catena::Interval; 113,
-//     256: MpfrInterval), that the box holds exactly one solution of the item's own system:
+//     number, at least to 1; a point refused at that radius is tried again at 10 times it, up to
+//     max_tolerance (1e-8 by default), and the radius used is reported) and a proof, in outward-rounded
+//     intervals (precision 53: catena::Interval; 113, 256: MpfrInterval), that the box holds
+//     exactly one solution of the item's own system:
 //       arc vertex     BorderSystem<n, n - 5> (the arc's leading constraints: one for 6 cables,
 //                      three for 8; the pose coordinate along which the curve's tangent is
 //                      larger is fixed at its reported value) or, at an arc's end that is an
@@ -15,11 +17,26 @@
 //       singular point SingularSystem<6> (IK, J v = 0, c . v = 1); 8 cables: not verified
 //                      (reported as not certified).
 //     Cable counts 6 and 8; a vertex's q has 3n entries.
-//     8 cables: an arc whose report says border "outer" gets a "border" item, certified when at
-//     every vertex the KKT multipliers of the min-max tension problem for its three leading
-//     cables, enclosed over the vertex's certified box, are all positive (robots/redundant.hpp).
-//     and that over the box's enclosure every other constraint holds strictly (H_k < T^2, L0 <
-//     L_max, lowest point above h) and Fx_i > 0.
+//     8 cables, stationary pieces (k < n - 5 leading constraints: the min-max tension reached
+//                      with fewer cables at T): a vertex is (q, mu, lambda) on KktFamily<n, k>
+//                      (robots/kkt_systems.hpp) with one pose coordinate fixed; an end vertex
+//                      where the piece meets one with one more constraint at its bound (another
+//                      cable at T) or one cable less (a multiplier at 0) is proven on
+//                      KktEvent<n, k> instead (that equation added, x and y free), and the
+//                      adjacent piece proves that constraint monotone up to it.
+//     8 cables, the border item of an arc labelled outer, interior or mixed (and of every
+//     stationary piece): the KKT multipliers lambda of the min-max tension problem for its
+//     leading constraints, enclosed over every tube of every piece (below). On an arc of n - 5
+//     constraints the stationarity rows are linear in the multipliers given (q, x, y): a square
+//     3n x 3n interval system over the tube's enclosure, solved by Krawczyk (verify/src/
+//     multipliers.hpp); a tube part whose signs stay undecided is halved (up to 6 times). On a
+//     stationary piece lambda is an unknown of the piece's own tubes. Outer: every lambda > 0
+//     over the whole arc, except that at an end whose stop is "split" the vanishing multiplier
+//     may instead be proven monotone (d lambda / ds enclosed from the same linear system
+//     differentiated along the curve) with its simple zero within a stated
+//     distance of the end vertex. Interior: some lambda < 0 proven everywhere. Mixed: never
+//     certified, the note gives the lengths proven outer, inside and undecided. First order only:
+//     the second-order condition is not proven (said in the note of stationary pieces).
 //     Each piece of an arc between two consecutive vertices gets a tube (box_test.hpp): for
 //     every value of its parameter exactly one solution, no other constraint at its bound,
 //     linked to the certified boxes of both vertices (hence no change of branch); the report
@@ -59,6 +76,11 @@ struct VerifyOptions {
   // Box radius around each reported number: tolerance * max(|value|, 1) + absolute.
   double tolerance = 1e-9;
   double absolute = 1e-12;
+  // A point item (vertex, end-point, crossing) refused at `tolerance` is tried again at 10, 100...
+  // times it, up to this; ItemResult::tolerance says which radius proved it. Below 10 times
+  // `tolerance`: no retry. Default 1e-8: at 1e-7 an end-point moved by 1e-6 m at |x| = 10 m would
+  // be accepted (tests/verify: TamperedFoldEndsAreRefused).
+  double max_tolerance = 1e-8;
   double max_hausdorff = 0.0;  // > 0: pieces whose Hausdorff bound exceeds it are refused
   int max_bisections = 8;      // of a piece's parameter interval
   bool pieces = true;          // certify the arc pieces (tubes)
@@ -77,6 +99,7 @@ struct ItemResult {
   std::string note;       // what a certified item proved beyond its kind (border: lengths)
   double radius = 0.0;    // pose radius [m]: |true - reported| bound in x, y (max)
   double radius_q = 0.0;  // max over the IK unknowns of |true - reported| / max(1, |reported|)
+  double tolerance = 0.0; // point items: the relative box radius at which they were proven
   double hausdorff = 0.0; // pieces and arcs: bound on the Hausdorff distance [m]
   int boxes = 0;          // pieces: number of tubes
   double x = 0.0, y = 0.0;
