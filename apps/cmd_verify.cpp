@@ -34,7 +34,7 @@ struct VerifyArgs {
   std::string report, output, robot;
   int precision = 53, threads = 1;
   bool allow_uncertain = false, hansen_sengupta = false, no_pieces = false;
-  double tolerance = 1e-9, max_hausdorff = 0.0;
+  double tolerance = 1e-9, max_tolerance = 1e-8, max_hausdorff = 0.0;
 };
 
 int run_verify(const VerifyArgs& a) {
@@ -42,6 +42,7 @@ int run_verify(const VerifyArgs& a) {
   if (a.precision != 53 && a.precision != 113 && a.precision != 256)
     throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(a.precision) + ")");
   if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
+  if (!(a.max_tolerance > 0.0 && a.max_tolerance < 1.0)) throw InputError("--max-tolerance must be in (0, 1)");
   if (!(a.max_hausdorff >= 0.0)) throw InputError("--max-hausdorff must be >= 0");
   const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerifyOptions o;
@@ -49,6 +50,7 @@ int run_verify(const VerifyArgs& a) {
   o.threads = a.threads;
   o.hansen_sengupta = a.hansen_sengupta;
   o.tolerance = a.tolerance;
+  o.max_tolerance = a.max_tolerance;
   o.max_hausdorff = a.max_hausdorff;
   o.pieces = !a.no_pieces;
   o.robot_file = a.robot;
@@ -65,10 +67,26 @@ int run_verify(const VerifyArgs& a) {
                                       " items certified, Hausdorff bound " + std::to_string(res.hausdorff) + " m");
   std::printf("%-16s %10s %14s\n", "kind", "certified", "not certified");
   for (const auto& [kind, n] : res.by_kind) std::printf("%-16s %10d %14d\n", kind.c_str(), n.first, n.second);
-  int shown = 0;
-  for (const auto& it : res.items)
-    if (!it.certified && shown++ < 10)
+  // What was proven beyond the kind (border items: lengths outer / inside / undecided; event
+  // vertices; points proven in a larger box), then the refusals.
+  int noted = 0, retried = 0;
+  for (const auto& it : res.items) {
+    if (!it.certified || it.note.empty()) continue;
+    const bool show = it.kind == "border" || it.note.rfind("event vertex", 0) == 0;
+    retried += it.tolerance > a.tolerance;
+    if (show && noted++ < 20)
+      std::printf("certified: %s arc %d index %d: %s\n", it.kind.c_str(), it.arc, it.index, it.note.c_str());
+  }
+  if (noted > 20) std::printf("(%d more certified items with a note in the output)\n", noted - 20);
+  if (retried > 0) std::printf("%d point items proven only in a box larger than --tolerance (see their note)\n", retried);
+  int shown = 0, bad = 0;
+  for (const auto& it : res.items) {
+    if (it.certified) continue;
+    ++bad;
+    if (shown++ < 10)
       std::printf("not certified: %s arc %d index %d: %s\n", it.kind.c_str(), it.arc, it.index, it.reason.c_str());
+  }
+  if (bad > 10) std::printf("(%d more not certified, reasons in the output)\n", bad - 10);
   return res.all_certified() || a.allow_uncertain ? 0 : 1;
 }
 
@@ -82,6 +100,8 @@ const bool registered = catena::app::register_command({
       sub.add_option("--precision", a->precision, "53 (double intervals), 113 or 256 (MPFR bits)");
       sub.add_option("--threads", a->threads, "OpenMP threads");
       sub.add_option("--tolerance", a->tolerance, "box radius relative to each reported number (default 1e-9)");
+      sub.add_option("--max-tolerance", a->max_tolerance,
+                     "a point refused at --tolerance is retried at 10x, 100x... up to this (default 1e-8)");
       sub.add_option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
       sub.add_flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");
       sub.add_flag("--no-pieces", a->no_pieces, "verify vertices and points only (arcs then stay uncertified)");
