@@ -3,6 +3,7 @@
 // re-proved vertex by vertex and piece by piece; tampered copies are refused; compare works on it.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
 
 #include "catena/robots/ik.hpp"
@@ -10,6 +11,8 @@
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/compare.hpp"
+#include "catena/verify/mpfr_support.hpp"
+#include "catena/verify/multipliers.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
 
@@ -296,6 +299,66 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
     Report t = r;
     t.arcs[0].vertices[0].q[16] += 1e-6;
     EXPECT_EQ(verify_report(t).by_kind.at("vertex").first, 1);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The stationarity system of a border point's multipliers, assembled cable by cable (linear) and
+// from the whole KKT family in Dual<I, 24> (linear_generic), over a box around the point: both
+// must hold the exact A and b at random points of the box (MPFR, 113 bits), and the per-cable
+// assembly must not be wider than the generic one by more than a rounding margin.
+TEST(Verify8, StationarityMatrixPerCableEnclosesTheExactOne) {
+  const CdprModel m(calibrated());
+  const BorderPoint b = border_on(m, 0.0);
+  ASSERT_EQ(b.leading.size(), 3u);
+  KktFamily<8, 3> fam;
+  fam.model = &m;
+  fam.z = kZ;
+  fam.scale = kT;
+  for (int j = 0; j < 3; ++j) {
+    fam.limits[j] = {LimitKind::tension_b, b.leading[j], kT};
+    fam.sign[j] = 1.0;
+  }
+  using AM = catena::verify::detail::ArcMultipliers<Interval, 8>;
+  const AM am{fam};
+  std::array<double, 26> c;
+  std::copy(b.q.begin(), b.q.end(), c.begin());
+  c[24] = b.x;
+  c[25] = b.y;
+  std::array<Interval, 26> u;
+  for (int i = 0; i < 26; ++i) {
+    const double r = 1e-4 * std::max(1.0, std::fabs(c[i]));
+    u[i] = Interval(c[i] - r, c[i] + r);
+  }
+  const AM::Linear fast = am.linear(u.data()), generic = am.linear_generic(u.data());
+  double wf = 0.0, wg = 0.0;
+  for (int r = 0; r < AM::Q; ++r)
+    for (int k = 0; k < AM::C; ++k) {
+      wf += fast.A[r][k].upper() - fast.A[r][k].lower();
+      wg += generic.A[r][k].upper() - generic.A[r][k].lower();
+    }
+  EXPECT_GT(wf, 0.0);
+  EXPECT_LE(wf, 1.01 * wg);
+  const catena::verify::detail::ArcMultipliers<MpfrInterval, 8> exact{fam};
+  MpfrInterval::PrecisionScope bits(113);
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::array<MpfrInterval, 26> p;
+    for (int i = 0; i < 26; ++i)
+      p[i] = MpfrInterval(std::uniform_real_distribution<double>(u[i].lower(), u[i].upper())(rng));
+    const auto L = exact.linear_generic(p.data());
+    auto inside = [](const MpfrInterval& e, const Interval& x) { return x.lower() <= e.lo_down() && e.hi_up() <= x.upper(); };
+    for (int r = 0; r < AM::Q; ++r) {
+      EXPECT_TRUE(inside(L.b[r], fast.b[r])) << "b row " << r;
+      EXPECT_TRUE(inside(L.b[r], generic.b[r])) << "b row " << r;
+      for (int k = 0; k < AM::C; ++k) {
+        EXPECT_TRUE(inside(L.A[r][k], fast.A[r][k])) << "A " << r << ", " << k;
+        EXPECT_TRUE(inside(L.A[r][k], generic.A[r][k])) << "A " << r << ", " << k;
+      }
+    }
   }
 }
 

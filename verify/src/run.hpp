@@ -8,7 +8,7 @@
 
 #include "catena/robots/kkt_systems.hpp"
 #include "items.hpp"
-#include "multipliers.hpp"
+#include "catena/verify/multipliers.hpp"
 
 namespace catena::verify::detail {
 
@@ -797,7 +797,12 @@ struct Runner {
       if (needs_border(ai)) {
         PieceTubes<ArcFam::N> keep;
         ItemResult it = piece_of(info.arc, ai, k, info.limits, &keep);
-        psigns[ai][k] = it.certified ? arc_signs(info, keep) : PieceSigns{false, "piece " + std::to_string(k) + " is not certified"};
+        if (it.certified) {
+          psigns[ai][k] = arc_signs(ai, k, keep);
+        } else {
+          psigns[ai][k] = PieceSigns{};
+          psigns[ai][k].reason = "piece " + std::to_string(k) + " is not certified";
+        }
         return it;
       }
     return piece_of(info.arc, ai, k, info.limits);
@@ -899,19 +904,77 @@ struct Runner {
   // Per piece of an arc of n - 5 constraints: lambda over each tube's part within the piece, from
   // the linear stationarity system over the tube's enclosure (multipliers.hpp). A part where no
   // sign is proven (a lambda_j straddling 0, or no contraction) is halved, the tube's enclosure
-  // over a sub-range being centre(S_sub) + [-b, b], up to kSignDepth times; a part still
-  // undecided gets d lambda / ds over it and lambda at its two ends (for a split end).
+  // over a sub-range being centre(S_sub) + [-b, b], up to kSignDepth times; once the solve
+  // contracts, only while that pays: a half decided or its multipliers narrower by a tenth.
+  // Where the tube's own radius b
+  // dominates the enclosure, halving the parameter range narrows nothing, and halving on would
+  // only multiply the solves (up to 2^kSignDepth parts per tube). Only the part at an end where
+  // the arc splits needs d lambda / ds and lambda at its two ends (border_item): end_rates.
   static constexpr int kSignDepth = 6;
+  static constexpr double kSignGain = 0.9;
 
-  PieceSigns arc_signs(const ArcInfo& info, const PieceTubes<ArcFam::N>& pt) const {
+  struct Part {
+    double s0 = 0.0, s1 = 0.0;
+    std::optional<Box<I, KktFam::Q>> m;  // (mu, lam) over the part, when the solve contracts
+    bool decided = false;
+    double width = std::numeric_limits<double>::infinity();  // widest lambda_j
+  };
+
+  // The tube's enclosure over the parameter range [s0, s1].
+  static Box<I, ArcFam::N> part_box(const Tube<I, ArcFam::N>& t, double s0, double s1) {
+    Box<I, ArcFam::N> u = t.centre(I(s0, s1));
+    for (int j = 0; j < ArcFam::N; ++j)
+      if (j != t.P) u[j] = u[j] + I(-t.b[j], t.b[j]);
+    return u;
+  }
+
+  template <class AM>
+  static Part eval_part(const AM& am, const Tube<I, ArcFam::N>& t, double s0, double s1) {
+    Part p;
+    p.s0 = s0;
+    p.s1 = s1;
+    p.m = multipliers_over(am, part_box(t, s0, s1));
+    if (!p.m) return p;
+    const auto lam = AM::lambdas(*p.m);
+    bool pos = true, neg = false;
+    p.width = 0.0;
+    for (int j = 0; j < AM::k; ++j) {
+      pos = pos && lo_of(lam[j]) > 0.0;
+      neg = neg || hi_of(lam[j]) < 0.0;
+      p.width = std::max(p.width, hi_of(lam[j]) - lo_of(lam[j]));
+    }
+    p.decided = pos || neg;
+    return p;
+  }
+
+  PieceSigns arc_signs(std::size_t ai, std::size_t k, const PieceTubes<ArcFam::N>& pt) const {
     PieceSigns ps;
     ps.P = pt.P;
     if constexpr (n > 6) {
+      const ArcInfo& info = arcs[ai];
       const ArcMultipliers<I, n> am{kkt_family(info)};
+      std::vector<const Tube<I, ArcFam::N>*> owner;  // the tube of each part
       for (const auto& t : pt.tubes) {
         const double s0 = std::max(t.s0, pt.lo), s1 = std::min(t.s1, pt.hi);
         if (!(s0 < s1)) continue;  // beyond the piece's vertices (covered by the next piece)
-        part_signs(am, info.arc, t, s0, s1, 0, ps);
+        part_signs(am, t, eval_part(am, t, s0, s1), 0, ps);
+        owner.resize(ps.tubes.size(), &t);
+      }
+      // The part at the arc's first vertex (piece 0) or last vertex (last piece) when the arc
+      // splits there and claims the outer border.
+      const workspace::Arc& a = rep.arcs[ai];
+      if (a.border == "outer" && !ps.tubes.empty()) {
+        const double sa = pt.P == ArcFam::X ? a.vertices[k].x : a.vertices[k].y;
+        const double sb = pt.P == ArcFam::X ? a.vertices[k + 1].x : a.vertices[k + 1].y;
+        const bool fwd = sa < sb;  // vertex k at the low end of the parameter
+        if (k == 0 && a.stop_backward == "split") {
+          const std::size_t i = fwd ? 0 : ps.tubes.size() - 1;
+          end_rates(am, info.arc, *owner[i], ps.tubes[i]);
+        }
+        if (k + 2 == a.vertices.size() && a.stop_forward == "split") {
+          const std::size_t i = fwd ? ps.tubes.size() - 1 : 0;
+          end_rates(am, info.arc, *owner[i], ps.tubes[i]);
+        }
       }
       ps.done = true;
     }
@@ -954,74 +1017,76 @@ struct Runner {
     return du;
   }
 
+  // Halve p while it pays (above); its leaves go to ps in increasing parameter.
   template <class AM>
-  static void part_signs(const AM& am, const ArcFam& fam, const Tube<I, ArcFam::N>& t, double s0, double s1, int depth,
-                         PieceSigns& ps) {
-    constexpr int kk = AM::k;
-    const int P = t.P, Tc = P == ArcFam::X ? ArcFam::Y : ArcFam::X;
-    Box<I, ArcFam::N> u = t.centre(I(s0, s1));
-    for (int j = 0; j < ArcFam::N; ++j)
-      if (j != P) u[j] = u[j] + I(-t.b[j], t.b[j]);
-    std::optional<IntervalLinear<I, AM::C>> sol;
-    const auto m = multipliers_over(am, u, &sol);
-    bool decided = false;
-    std::array<I, kk> lam{};
-    if (m) {
-      lam = AM::lambdas(*m);
-      bool pos = true, neg = false;
-      for (int j = 0; j < kk; ++j) {
-        pos = pos && lo_of(lam[j]) > 0.0;
-        neg = neg || hi_of(lam[j]) < 0.0;
-      }
-      decided = pos || neg;
-    }
-    if (!decided && depth < kSignDepth) {
-      const double sm = 0.5 * (s0 + s1);
-      if (s0 < sm && sm < s1) {
-        part_signs(am, fam, t, s0, sm, depth + 1, ps);
-        part_signs(am, fam, t, sm, s1, depth + 1, ps);
-        return;
+  static void part_signs(const AM& am, const Tube<I, ArcFam::N>& t, const Part& p, int depth, PieceSigns& ps) {
+    if (!p.decided && depth < kSignDepth) {
+      const double sm = 0.5 * (p.s0 + p.s1);
+      if (p.s0 < sm && sm < p.s1) {
+        const Part a = eval_part(am, t, p.s0, sm), b = eval_part(am, t, sm, p.s1);
+        // Without a contraction over p, a smaller box may still contract: halve on.
+        auto pays = [&](const Part& h) { return !p.m || h.decided || h.width < kSignGain * p.width; };
+        if (pays(a) || pays(b)) {
+          part_signs(am, t, a, depth + 1, ps);
+          part_signs(am, t, b, depth + 1, ps);
+          return;
+        }
       }
     }
+    const int Tc = t.P == ArcFam::X ? ArcFam::Y : ArcFam::X;
     TubeSigns ts;
-    ts.count = kk;
-    ts.s0 = s0;
-    ts.s1 = s1;
-    ts.length = (s1 - s0) * std::sqrt(1.0 + t.g[Tc] * t.g[Tc]);
+    ts.count = AM::k;
+    ts.s0 = p.s0;
+    ts.s1 = p.s1;
+    ts.length = (p.s1 - p.s0) * std::sqrt(1.0 + t.g[Tc] * t.g[Tc]);
     constexpr double inf = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < kk; ++j) {
-      ts.lo[j] = m ? lo_of(lam[j]) : -inf;
-      ts.hi[j] = m ? hi_of(lam[j]) : inf;
+    std::array<I, AM::k> lam{};
+    if (p.m) lam = AM::lambdas(*p.m);
+    for (int j = 0; j < AM::k; ++j) {
+      ts.lo[j] = p.m ? lo_of(lam[j]) : -inf;
+      ts.hi[j] = p.m ? hi_of(lam[j]) : inf;
       ts.dlo[j] = ts.start_lo[j] = ts.end_lo[j] = -inf;
       ts.dhi[j] = ts.start_hi[j] = ts.end_hi[j] = inf;
     }
-    if (m && !decided) {
-      // d m / ds = A^-1 (-(d rows / ds)), u' enclosed over the part.
-      const Box<I, ArcFam::N> du = curve_rate(fam, t, u);
-      Box<I, AM::C> w = am.rate(u.data(), du.data(), *m);
-      for (auto& x : w) x = -x;
-      if (const auto dm = sol->solve(w)) {
-        const auto dl = AM::lambdas(*dm);
-        I dsum(0.0);
-        for (int j = 1; j < kk; ++j) dsum = dsum + dl[j];
-        for (int j = 0; j < kk; ++j) {
-          const I d = j == 0 ? -dsum : dl[j];  // lambda_1 = 1 - sum lam: its rate is -sum
-          ts.dlo[j] = lo_of(d);
-          ts.dhi[j] = hi_of(d);
-        }
-      }
-      const auto a = multipliers_over(am, t.at(s0)), b = multipliers_over(am, t.at(s1));
-      if (a && b) {
-        const auto la = AM::lambdas(*a), lb = AM::lambdas(*b);
-        for (int j = 0; j < kk; ++j) {
-          ts.start_lo[j] = lo_of(la[j]);
-          ts.start_hi[j] = hi_of(la[j]);
-          ts.end_lo[j] = lo_of(lb[j]);
-          ts.end_hi[j] = hi_of(lb[j]);
-        }
+    ps.tubes.push_back(ts);
+  }
+
+  // d lambda / ds over an undecided part and lambda at its two ends (a split end, border_item).
+  template <class AM>
+  static void end_rates(const AM& am, const ArcFam& fam, const Tube<I, ArcFam::N>& t, TubeSigns& ts) {
+    constexpr int kk = AM::k;
+    bool decided = true;
+    for (int j = 0; j < kk; ++j) decided = decided && ts.lo[j] > 0.0;
+    for (int j = 0; j < kk; ++j) decided = decided || ts.hi[j] < 0.0;
+    if (decided) return;
+    const Box<I, ArcFam::N> u = part_box(t, ts.s0, ts.s1);
+    std::optional<IntervalLinear<I, AM::C>> sol;
+    const auto m = multipliers_over(am, u, &sol);
+    if (!m) return;
+    // d m / ds = A^-1 (-(d rows / ds)), u' enclosed over the part.
+    const Box<I, ArcFam::N> du = curve_rate(fam, t, u);
+    Box<I, AM::C> w = am.rate(u.data(), du.data(), *m);
+    for (auto& x : w) x = -x;
+    if (const auto dm = sol->solve(w)) {
+      const auto dl = AM::lambdas(*dm);
+      I dsum(0.0);
+      for (int j = 1; j < kk; ++j) dsum = dsum + dl[j];
+      for (int j = 0; j < kk; ++j) {
+        const I d = j == 0 ? -dsum : dl[j];  // lambda_1 = 1 - sum lam: its rate is -sum
+        ts.dlo[j] = lo_of(d);
+        ts.dhi[j] = hi_of(d);
       }
     }
-    ps.tubes.push_back(ts);
+    const auto a = multipliers_over(am, t.at(ts.s0)), b = multipliers_over(am, t.at(ts.s1));
+    if (a && b) {
+      const auto la = AM::lambdas(*a), lb = AM::lambdas(*b);
+      for (int j = 0; j < kk; ++j) {
+        ts.start_lo[j] = lo_of(la[j]);
+        ts.start_hi[j] = hi_of(la[j]);
+        ts.end_lo[j] = lo_of(lb[j]);
+        ts.end_hi[j] = hi_of(lb[j]);
+      }
+    }
   }
 
   // ---- the border item (n > 6) -------------------------------------------------------------

@@ -7,8 +7,8 @@
 //     scale * (sum_j lambda_j grad_q v_j + J_q^T mu) = 0,   lambda_1 = 1 - sum lam,
 // LINEAR in m = (mu[2n + 6], lam[n - 6]): A(q, X) m = b(q, X), a square 3n x 3n system. Over a box
 // U of (q, X) holding the curve (a tube's enclosure over its parameter range, or over a sub-range)
-// A and b are enclosed with the dual type (m enters as the dual's variables, so A is the exact
-// derivative, evaluated over U), and the interval Krawczyk operator for linear systems
+// A and b are enclosed with the dual type (cable by cable: linear; the whole family with m as
+// the dual's variables: linear_generic; either way A is the exact derivative, over U), and the interval Krawczyk operator for linear systems
 //     K = m~ - Y (A m~ - b) + (I - Y A)(M - m~),   m~ = Y mid(b), Y ~ mid(A)^-1,
 // inside the interior of a box M around m~ proves every A of the enclosure regular and its
 // solution in K: the multipliers of every curve point in U are unique and enclosed. No second
@@ -127,8 +127,52 @@ struct ArcMultipliers {
     IMat<I, Q, C> A{};
     Box<I, Q> b{};
   };
-  // A and b over the box u (3n + 2: q, x, y).
+  // A and b over the box u (3n + 2: q, x, y), cable by cable. Row 3i + c is d/dq_{3i+c} of
+  // mu . IK + sum_j lambda_j v_j, and q_{3i..3i+2} enter only cable i's terms (CdprModel::
+  // cable_terms, the source of the IK residuals) and its constraints: their gradients in
+  // Dual<I, 3> over u are that row's coefficients of mu and lam, exactly as kkt_residuals
+  // writes the rows (scale, 1 / (m g) on the equilibrium multipliers, lambda_1 = 1 - sum lam).
+  // About 25 times cheaper than linear_generic, which gets the same rows from the whole family
+  // in Dual<I, C>; tests/verify asserts both enclose the exact A and b.
   Linear linear(const I* u) const {
+    using D = Dual<I, 3>;
+    const CdprModel& model = *fam.model;
+    const double s = 1.0 / model.weight();
+    const double scale = fam.scale;
+    const D x(u[Q]), y(u[Q + 1]), z{I(fam.z)};
+    Linear L;
+    for (int i = 0; i < n; ++i) {
+      const D Fx = D::variable(u[3 * i], 0), Fz = D::variable(u[3 * i + 1], 1), L0 = D::variable(u[3 * i + 2], 2);
+      D t[8];
+      model.cable_terms(i, Fx, Fz, L0, x, y, z, t);
+      std::array<D, k> g{};  // sign_j grad v_j, for the constraints on cable i
+      std::array<bool, k> on{};
+      for (int j = 0; j < k; ++j) {
+        if (fam.limits[j].cable != i) continue;
+        std::array<D, Q> qd;  // limit_residual reads q by index: only cable i's entries vary
+        for (int c = 0; c < Q; ++c) qd[c] = D(u[c]);
+        qd[3 * i] = Fx;
+        qd[3 * i + 1] = Fz;
+        qd[3 * i + 2] = L0;
+        g[j] = model.limit_residual(fam.limits[j], qd.data()) * fam.sign[j];
+        on[j] = true;
+      }
+      for (int c = 0; c < 3; ++c) {
+        const int r = 3 * i + c;
+        L.A[r][2 * i] = t[0].v[c] * scale;
+        L.A[r][2 * i + 1] = t[1].v[c] * scale;
+        for (int e = 0; e < 6; ++e) L.A[r][2 * n + e] = (t[2 + e].v[c] * s) * scale;
+        // lambda_1 = 1 - sum lam: its gradient goes to b and, negated, to every lam column.
+        const I g1 = on[0] ? g[0].v[c] : I(0.0);
+        L.b[r] = -(g1 * scale);
+        for (int j = 1; j < k; ++j) L.A[r][R + j - 1] = ((on[j] ? g[j].v[c] : I(0.0)) - g1) * scale;
+      }
+    }
+    return L;
+  }
+  // The same A and b from the whole family with m as the dual's variables: A is the exact
+  // derivative of the rows, evaluated over u (the reference for linear).
+  Linear linear_generic(const I* u) const {
     using T = Dual<I, C>;
     std::array<T, Fam::N> w;
     for (int i = 0; i < Q + 2; ++i) w[i] = T(u[i]);
