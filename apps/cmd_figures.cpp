@@ -1,9 +1,11 @@
 // catena figures --paper: the paper's figures for MARIONET-CRANE into out/figures/, and the time
 // per stage against the paper's. Figures that need what the trace did not find (a crossing for
 // Fig. 3 and 4) are listed as not produced, with the reason.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "catena/robots/robot.hpp"
 #include "catena/workspace/tracer.hpp"
@@ -11,7 +13,7 @@
 #include "common.hpp"
 
 namespace catena::app {
-std::string cogiro_figures(const std::filesystem::path& dir);  // cmd_figures_cogiro.cpp
+std::string cogiro_figures(const std::filesystem::path& dir, int verify_threads);  // cmd_figures_cogiro.cpp
 }
 
 namespace {
@@ -22,13 +24,20 @@ using catena::app::InputError;
 struct FigArgs {
   bool paper = false;
   std::string out = "out/figures";
+  int threads = 0;  // of verify; 0: every core (the traces run on one thread, as their times say)
 };
 
-catena::workspace::Report run_trace(const catena::Robot& r, catena::workspace::TraceOptions o, const std::string& label) {
+int verify_threads(const FigArgs& a) {
+  if (a.threads > 0) return a.threads;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+catena::workspace::Report run_trace(const catena::Robot& r, catena::workspace::TraceOptions o, const std::string& label,
+                                    int threads) {
   o.progress = [label](const std::string& stage, const std::string& msg) { catena::app::progress(label + " " + stage, msg); };
   auto rep = catena::workspace::trace(r, o);
   // As `catena trace` does: a figure's report is called certified only if verify proves every item.
-  if (rep.slice.certified) catena::app::certify_by_verify(rep, r, 1);
+  if (rep.slice.certified) catena::app::certify_by_verify(rep, r, threads);
   return rep;
 }
 
@@ -61,7 +70,7 @@ int run_figures(const FigArgs& a) {
   o.T = r.tension_limit;
   o.start_x = r.slice.start.x();
   o.start_y = r.slice.start.y();
-  const auto main = run_trace(r, o, "T=505");
+  const auto main = run_trace(r, o, "T=505", verify_threads(a));
   save(dir / "marionet-crane.json", main);
   const std::string rep = (dir / "marionet-crane.json").string();
   std::ostringstream notes;
@@ -88,7 +97,7 @@ int run_figures(const FigArgs& a) {
   } else {
     catena::workspace::TraceOptions o520 = o;
     o520.T = 520.0;
-    const auto t520 = run_trace(r, o520, "T=520");
+    const auto t520 = run_trace(r, o520, "T=520", verify_threads(a));
     save(dir / "marionet-crane-T520.json", t520);
     notes << verified("marionet-crane-T520.json", t520);
     notes << "fig3, fig4: the T = 505 N trace has no crossing of arcs on different IK sheets (S4 and S5 meet at an "
@@ -107,7 +116,7 @@ int run_figures(const FigArgs& a) {
   o25.L_max = 25.0;
   // The W25 extremal searches stop on the IK fold: its certified continuation (37 x 37 augmented
   // system, about 3000 vertices) bounds the regions of both sheets there.
-  const auto w25 = run_trace(r, o25, "L<=25");
+  const auto w25 = run_trace(r, o25, "L<=25", verify_threads(a));
   notes << "fig6: W25 traced with its singular curves (the IK fold bounds its regions)\n";
   notes << verified("marionet-crane-L25.json", w25);
   save(dir / "marionet-crane-L25.json", w25);
@@ -125,7 +134,7 @@ int run_figures(const FigArgs& a) {
   row("crossings + singular arcs", main.timings.at("crossings") + main.timings.at("singular"), "30 min");
   row("regions", main.timings.at("regions"), "-");
   row("total", main.timings.at("total"), "50 min");
-  table << "\n" << catena::app::cogiro_figures(dir);  // Fig. 7-9 (cmd_figures_cogiro.cpp)
+  table << "\n" << catena::app::cogiro_figures(dir, verify_threads(a));  // Fig. 7-9 (cmd_figures_cogiro.cpp)
   catena::app::write_file_atomically(dir / "timings.txt", table.str() + "\n" + notes.str());
   std::fputs((table.str() + notes.str()).c_str(), stdout);
   return 0;
@@ -137,6 +146,8 @@ const bool registered = catena::app::register_command(
        auto a = std::make_shared<FigArgs>();
        sub.add_flag("--paper", a->paper, "Fig. 1 to 9 of the paper");
        sub.add_option("-o,--output", a->out, "folder")->capture_default_str();
+       sub.add_option("--threads", a->threads, "threads of verify (0: every core; the traces run on one thread)")
+           ->check(CLI::NonNegativeNumber);
        return [a] { return run_figures(*a); };
      }});
 

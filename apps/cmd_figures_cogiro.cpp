@@ -189,10 +189,11 @@ void row(std::ostringstream& table, const std::string& name, const workspace::Re
 }  // namespace
 
 // Writes fig7*.png, fig8*.png, fig9*.png and the reports into dir; returns the timing table.
-std::string cogiro_figures(const fs::path& dir) {
+std::string cogiro_figures(const fs::path& dir, int verify_threads) {
   std::ostringstream table, notes;
   table << "COGIRO (certified traces, each re-proven by verify)\n"
-        << "stage times [s]; total is the trace's (verify not included), one thread\n"
+        << "stage times [s]; total is the trace's (verify not included), one thread; verify on " +
+               std::to_string(verify_threads) + " thread(s)\n"
         << "report                             extremal    cont.    compl.    stat.   cross.  regions    total   verify  arcs  ends  outer  area[m2]  what verify proved\n";
   for (const std::string name : {"cogiro-calibrated", "cogiro"}) {
     const Robot r = load_robot(resolve_robot(name));
@@ -236,7 +237,7 @@ std::string cogiro_figures(const fs::path& dir) {
       where = " (start " + std::to_string(x).substr(0, 5) + ", " + std::to_string(y).substr(0, 5) + ")";
       sag = workspace::trace_redundant(r, o);
     }
-    verify_or_note(sag, r, 1);
+    verify_or_note(sag, r, verify_threads);
     const fs::path sp = dir / (name + ".json");
     write_file_atomically(sp, workspace::to_json_text(sag));
     workspace::TraceOptions oi = o;
@@ -249,7 +250,7 @@ std::string cogiro_figures(const fs::path& dir) {
       notes << name << " (ideal cables): " << e.what() << "\n";
       have_ideal = false;
     }
-    if (have_ideal) verify_or_note(ide, r, 1);
+    if (have_ideal) verify_or_note(ide, r, verify_threads);
     const fs::path ip = dir / (name + "-ideal.json");
     if (have_ideal) write_file_atomically(ip, workspace::to_json_text(ide));
     const std::string tag = name == "cogiro" ? "-table2" : "";
