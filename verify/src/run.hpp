@@ -1001,11 +1001,8 @@ struct Runner {
     enclose_with_jacobian(fam, u, f, J);
     IMat<I, M, M> Ju;
     Box<I, M> rhs;
-    for (int i = 0; i < M; ++i) {
-      rhs[i] = -J[i][P];
-      for (int k = 0, j = 0; k < NU; ++k)
-        if (k != P) Ju[i][j++] = J[i][k];
-    }
+    split_parameter_column(J, P, Ju, rhs);
+    for (auto& r : rhs) r = -r;
     Box<I, NU> du = t.derivative;
     if (const auto d = IntervalLinear<I, M>(Ju).solve(rhs))
       for (int k = 0, j = 0; k < NU; ++k) {

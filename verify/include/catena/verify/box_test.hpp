@@ -123,6 +123,16 @@ PointResult<I, S::N> point_test(const S& sys, const std::array<double, S::N>& c,
   return r;
 }
 
+// J split at the parameter column P: the square rest Ju (M x M, columns in order) and column P.
+template <class I, std::size_t M, std::size_t NU>
+void split_parameter_column(const IMat<I, M, NU>& J, int P, IMat<I, M, M>& Ju, Box<I, M>& Jp) {
+  for (std::size_t i = 0; i < M; ++i) {
+    Jp[i] = J[i][P];
+    for (std::size_t k = 0, j = 0; k < NU; ++k)
+      if (int(k) != P) Ju[i][j++] = J[i][k];
+  }
+}
+
 // ---- the tube ------------------------------------------------------------------------------
 template <class I, int NU>
 struct Tube {
@@ -242,11 +252,7 @@ Tube<I, Fam::N> tube_test(const Fam& fam, int P, const std::array<double, Fam::N
     enclose_with_jacobian(fam, U, fU, JU);
     IMat<I, M, M> JuU;
     Box<I, M> Fs;
-    for (int i = 0; i < M; ++i) {
-      Fs[i] = JU[i][P];
-      for (int k = 0, j = 0; k < NU; ++k)
-        if (k != P) JuU[i][j++] = JU[i][k];
-    }
+    split_parameter_column(JU, P, JuU, Fs);
     if (!bounded(Fs)) {
       t.outcome = Outcome::not_evaluable;
       return t;
