@@ -35,6 +35,7 @@ struct VerifyArgs {
   int precision = 53, threads = 1;
   bool allow_uncertain = false, hansen_sengupta = false, no_pieces = false;
   double tolerance = 1e-9, max_tolerance = 1e-8, max_hausdorff = 0.0;
+  int max_bisections = catena::verify::VerifyOptions{}.max_bisections;
 };
 
 int run_verify(const VerifyArgs& a) {
@@ -44,6 +45,8 @@ int run_verify(const VerifyArgs& a) {
   if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
   if (!(a.max_tolerance > 0.0 && a.max_tolerance < 1.0)) throw InputError("--max-tolerance must be in (0, 1)");
   if (!(a.max_hausdorff >= 0.0)) throw InputError("--max-hausdorff must be >= 0");
+  if (a.max_bisections < 0 || a.max_bisections > 20)
+    throw InputError("--max-bisections must be in 0..20 (got " + std::to_string(a.max_bisections) + ")");
   const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerifyOptions o;
   o.precision = a.precision;
@@ -52,6 +55,7 @@ int run_verify(const VerifyArgs& a) {
   o.tolerance = a.tolerance;
   o.max_tolerance = a.max_tolerance;
   o.max_hausdorff = a.max_hausdorff;
+  o.max_bisections = a.max_bisections;
   o.pieces = !a.no_pieces;
   o.robot_file = a.robot;
   o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
@@ -103,6 +107,7 @@ const bool registered = catena::app::register_command({
       sub.add_option("--max-tolerance", a->max_tolerance,
                      "a point refused at --tolerance is retried at 10x, 100x... up to this (default 1e-8)");
       sub.add_option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
+      sub.add_option("--max-bisections", a->max_bisections, "bisections of a piece's parameter range before it is refused")->capture_default_str();
       sub.add_flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");
       sub.add_flag("--no-pieces", a->no_pieces, "verify vertices and points only (arcs then stay uncertified)");
       sub.add_flag("--allow-uncertain", a->allow_uncertain, "exit 0 even when something is not certified");

@@ -82,7 +82,7 @@ struct VerifyOptions {
   // be accepted (tests/verify: TamperedFoldEndsAreRefused).
   double max_tolerance = 1e-8;
   double max_hausdorff = 0.0;  // > 0: pieces whose Hausdorff bound exceeds it are refused
-  int max_bisections = 8;      // of a piece's parameter interval
+  int max_bisections = 12;     // of a piece's parameter interval (8 left one sharply turning piece of COGIRO unproven)
   bool pieces = true;          // certify the arc pieces (tubes)
   std::filesystem::path robot_file;  // empty: robots/<name>.json of the report's robot
   const Robot* robot = nullptr;      // or the robot itself (the tracer's case)
