@@ -996,12 +996,9 @@ struct Runner {
   static Box<I, ArcFam::N> curve_rate(const ArcFam& fam, const Tube<I, ArcFam::N>& t, const Box<I, ArcFam::N>& u) {
     constexpr int M = ArcFam::M, NU = ArcFam::N;
     const int P = t.P;
-    Box<I, M> f;
-    IMat<I, M, NU> J;
-    enclose_with_jacobian(fam, u, f, J);
     IMat<I, M, M> Ju;
     Box<I, M> rhs;
-    split_parameter_column(J, P, Ju, rhs);
+    parameter_split_jacobian(fam, u, P, Ju, rhs);
     for (auto& r : rhs) r = -r;
     Box<I, NU> du = t.derivative;
     if (const auto d = IntervalLinear<I, M>(Ju).solve(rhs))

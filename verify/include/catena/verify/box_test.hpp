@@ -133,6 +133,16 @@ void split_parameter_column(const IMat<I, M, NU>& J, int P, IMat<I, M, M>& Ju, B
   }
 }
 
+// The family's Jacobian over U, split at the parameter column P: J_u (M x M) and F_s.
+template <class I, class Fam>
+void parameter_split_jacobian(const Fam& fam, const Box<I, Fam::N>& U, int P, IMat<I, Fam::M, Fam::M>& Ju,
+                              Box<I, Fam::M>& Fs) {
+  Box<I, Fam::M> f;
+  IMat<I, Fam::M, Fam::N> J;
+  enclose_with_jacobian(fam, U, f, J);
+  split_parameter_column(J, P, Ju, Fs);
+}
+
 // ---- the tube ------------------------------------------------------------------------------
 template <class I, int NU>
 struct Tube {
@@ -247,12 +257,9 @@ Tube<I, Fam::N> tube_test(const Fam& fam, int P, const std::array<double, Fam::N
     Box<I, NU> U = cS;
     for (int i = 0, k = 0; k < NU; ++k)
       if (k != P) U[k] = U[k] + I(-R[i], R[i]), ++i;
-    Box<I, M> fU;
-    IMat<I, M, NU> JU;
-    enclose_with_jacobian(fam, U, fU, JU);
     IMat<I, M, M> JuU;
     Box<I, M> Fs;
-    split_parameter_column(JU, P, JuU, Fs);
+    parameter_split_jacobian(fam, U, P, JuU, Fs);
     if (!bounded(Fs)) {
       t.outcome = Outcome::not_evaluable;
       return t;
