@@ -314,14 +314,9 @@ TEST(Verify8, StationarityMatrixPerCableEnclosesTheExactOne) {
   const CdprModel m(calibrated());
   const BorderPoint b = border_on(m, 0.0);
   ASSERT_EQ(b.leading.size(), 3u);
-  KktFamily<8, 3> fam;
-  fam.model = &m;
-  fam.z = kZ;
-  fam.scale = kT;
-  for (int j = 0; j < 3; ++j) {
-    fam.limits[j] = {LimitKind::tension_b, b.leading[j], kT};
-    fam.sign[j] = 1.0;
-  }
+  // The three tensions at T, v_j = H_j / T^2 - 1, stationarity rows scaled by T.
+  auto at_T = [&](int j) { return Limit{LimitKind::tension_b, b.leading[j], kT}; };
+  const KktFamily<8, 3> fam{&m, {at_T(0), at_T(1), at_T(2)}, {1.0, 1.0, 1.0}, kZ, kT};
   using AM = catena::verify::detail::ArcMultipliers<Interval, 8>;
   const AM am{fam};
   std::array<double, 26> c;

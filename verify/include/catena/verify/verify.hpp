@@ -28,8 +28,9 @@
 //     stationary piece): the KKT multipliers lambda of the min-max tension problem for its
 //     leading constraints, enclosed over every tube of every piece (below). On an arc of n - 5
 //     constraints the stationarity rows are linear in the multipliers given (q, x, y): a square
-//     3n x 3n interval system over the tube's enclosure, solved by Krawczyk (verify/src/
-//     multipliers.hpp); a tube part whose signs stay undecided is halved (up to 6 times, while halving narrows them). On a
+//     3n x 3n interval system over the tube's enclosure, solved by Krawczyk (catena/verify/
+//     multipliers.hpp); a tube part whose signs stay undecided is halved (up to 6 times, while
+//     halving narrows them). On a
 //     stationary piece lambda is an unknown of the piece's own tubes. Outer: every lambda > 0
 //     over the whole arc, except that at an end whose stop is "split" the vanishing multiplier
 //     may instead be proven monotone (d lambda / ds enclosed from the same linear system
