@@ -16,6 +16,7 @@
 
 #include "catena/robots/ik.hpp"
 #include "catena/robots/ik_enumeration.hpp"
+#include "catena/robots/request.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/robot.hpp"
@@ -36,12 +37,13 @@ struct IkRequest {
   double T = std::numeric_limits<double>::quiet_NaN();  // --T [N]; NaN: the robot file's
 };
 
-// The tension limit of the request: --T, else the robot file's.
+// The tension limit of the request: --T, else the robot file's (robots/request.hpp).
 double tension_limit(const IkRequest& req, const catena::Robot& robot) {
-  if (std::isnan(req.T)) return robot.tension_limit;
-  if (!std::isfinite(req.T) || req.T <= 0.0)
-    throw InputError("--T " + std::to_string(req.T) + ": expected a positive finite tension [N]");
-  return req.T;
+  try {
+    return catena::tension_limit(robot, std::isnan(req.T) ? std::nullopt : std::optional<double>(req.T));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
 }
 
 // n > 6: the tension margin at the pose, and the ideal-cable LP margin.
@@ -105,28 +107,13 @@ void print_margin(const MarginReport& m) {
     std::printf("ideal cables (LP): %s\n", m.ideal.status.c_str());
 }
 
-// "x,y,z" or "x,y,z,roll,pitch,yaw" (metres, degrees); every number finite.
+// "x,y,z" or "x,y,z,roll,pitch,yaw" (metres, degrees); every number finite (robots/request.hpp).
 std::vector<double> parse_pose(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    // strtod: "nan", "inf" and overflowing literals (1e999 -> inf) parse, and are refused below.
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    std::size_t used = std::size_t(end - item.c_str());
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (item.empty() || used != item.size())
-      throw InputError("--pose '" + text + "': '" + item + "' is not a number (expected x,y,z[,roll,pitch,yaw])");
-    if (!std::isfinite(x)) throw InputError("--pose '" + text + "': '" + item + "' is not a finite number");
-    v.push_back(x);
+  try {
+    return catena::parse_pose(text);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
   }
-  if (!text.empty() && text.back() == ',')
-    throw InputError("--pose '" + text + "': trailing comma (expected x,y,z[,roll,pitch,yaw])");
-  if (v.size() != 3 && v.size() != 6)
-    throw InputError("--pose '" + text + "': expected 3 or 6 numbers x,y,z[,roll,pitch,yaw], got " +
-                     std::to_string(v.size()));
-  return v;
 }
 
 // A path, or the name of a shipped robot file (robots/<name>.json).
@@ -250,14 +237,15 @@ void print_enumeration(const catena::Robot& robot, const std::vector<double>& po
 
 int run_ik_all(const IkRequest& req, const catena::Robot& robot, const std::vector<double>& pose,
                const catena::CdprModel& model, const Eigen::Vector3d& C) {
-  if (!std::isfinite(req.lmax) || req.lmax <= 0.0)
-    throw InputError("--lmax " + std::to_string(req.lmax) + ": expected a positive finite length [m]");
-  if (req.threads < 1) throw InputError("--threads " + std::to_string(req.threads) + ": expected at least 1");
-  if (model.n() != 6) throw InputError("--all: the certified enumeration needs a 6-cable robot, " + robot.name + " has " + std::to_string(model.n()));
-  const double T = tension_limit(req, robot);
   catena::IkEnumerationOptions opt;
   opt.L_max = req.lmax;
   opt.threads = req.threads;
+  try {
+    catena::check_enumeration(robot, model, opt);
+  } catch (const std::invalid_argument& err) {
+    throw InputError(err.what());
+  }
+  const double T = tension_limit(req, robot);
   catena::app::progress("ik --all", "enumerating");
   catena::IkEnumeration e;
   try {

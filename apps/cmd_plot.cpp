@@ -4,6 +4,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "catena/robots/request.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
@@ -13,15 +14,11 @@ namespace catena::app {
 namespace fs = std::filesystem;
 
 fs::path resolve_robot(const std::string& arg) {
-  const fs::path p(arg);
-  if (fs::exists(p)) return p;
-#ifdef CATENA_ROBOTS_DIR
-  for (const std::string& name : {arg, arg + ".json"}) {
-    const fs::path q = fs::path(CATENA_ROBOTS_DIR) / name;
-    if (fs::exists(q)) return q;
+  try {
+    return catena::resolve_robot(arg, CATENA_ROBOTS_DIR);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
   }
-#endif
-  throw InputError("no robot file '" + arg + "'");
 }
 
 fs::path plot_script() {

@@ -1,13 +1,11 @@
 // catena trace ROBOT: the certified border of a horizontal slice of the workspace (paper III).
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "catena/robots/robot.hpp"
-#include "catena/verify/verify.hpp"
-#include "catena/workspace/redundant.hpp"
-#include "catena/workspace/tracer.hpp"
+#include "catena/verify/certify.hpp"
+#include "catena/workspace/trace_request.hpp"
 #include "command.hpp"
 #include "common.hpp"
 
@@ -23,20 +21,11 @@ struct TraceArgs {
   int threads = 1;
 };
 
-double finite(double v, const std::string& opt) {
-  if (!std::isfinite(v)) throw InputError(opt + " must be a finite number");
-  return v;
-}
-
-// Options to tracer options, with the robot file's defaults.
+// Options to tracer options, with the robot file's defaults (workspace/trace_request.hpp).
 catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::Robot& r) {
-  catena::workspace::TraceOptions o;
-  o.z = std::isnan(a.z) ? r.slice.z : finite(a.z, "--z");
-  o.rpy = r.slice.rpy;
-  o.T = std::isnan(a.T) ? r.tension_limit : finite(a.T, "--T");
-  if (!(o.T > 0.0)) throw InputError("--T must be positive (got " + std::to_string(o.T) + ")");
-  o.start_x = r.slice.start.x();
-  o.start_y = r.slice.start.y();
+  catena::workspace::TraceRequest q;
+  if (!std::isnan(a.z)) q.z = a.z;
+  if (!std::isnan(a.T)) q.T = a.T;
   if (!a.start.empty()) {
     std::istringstream is(a.start);
     double x, y;
@@ -44,23 +33,23 @@ catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::
     const bool parsed = bool(is >> x >> comma >> y) && comma == ',';
     if (!parsed || !(is >> std::ws).eof())
       throw InputError("--start must be x,y (got '" + a.start + "')");
-    o.start_x = finite(x, "--start x");
-    o.start_y = finite(y, "--start y");
+    q.start = {x, y};
   }
-  if (!std::isnan(a.lmax)) {
-    o.L_max = finite(a.lmax, "--lmax");
-    if (!(o.L_max > 0.0)) throw InputError("--lmax must be positive");
+  if (!std::isnan(a.lmax)) q.L_max = a.lmax;
+  if (!std::isnan(a.hmin)) q.h_min = a.hmin;
+  q.ideal = a.ideal;
+  q.certified = !a.fixed_step;
+  q.exact_tension = a.exact;
+  q.step = a.step;
+  q.threads = a.threads;
+  q.singular_curves = !a.no_singular;
+  q.regions = !a.no_regions;
+  catena::workspace::TraceOptions o;
+  try {
+    o = catena::workspace::trace_options(r, q);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
   }
-  if (!std::isnan(a.hmin)) o.h_min = finite(a.hmin, "--hmin");
-  o.ideal = a.ideal;
-  o.certified = !a.fixed_step;
-  o.exact_tension = a.exact;
-  o.step = finite(a.step, "--step");
-  if (!(o.step > 0.0) || o.step > 10.0) throw InputError("--step must be in (0, 10] m");
-  if (a.threads < 1) throw InputError("--threads must be at least 1");
-  o.threads = a.threads;
-  o.singular_curves = !a.no_singular;
-  o.regions = !a.no_regions;
   o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
   return o;
 }
@@ -72,20 +61,11 @@ int run_trace(const TraceArgs& a) {
   } catch (const catena::RobotFileError& e) {
     throw InputError(e.what());
   }
-  if (robot.n() < 6) throw InputError(robot.name + ": the tracer needs at least 6 cables, the robot has " + std::to_string(robot.n()));
-  const bool redundant = catena::workspace::is_redundant(robot);  // n > 6: paper section IV
-  const catena::workspace::TraceOptions o = trace_options(a, robot);
   catena::workspace::Report rep;
   try {
-    rep = redundant ? catena::workspace::trace_redundant(robot, o) : catena::workspace::trace(robot, o);
-  } catch (const std::invalid_argument& e) {
+    rep = catena::verify::trace(robot, trace_options(a, robot));
+  } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
-  }
-  if (rep.slice.certified) {
-    if (redundant)
-      catena::app::verify_or_note(rep, robot, a.threads);
-    else
-      catena::app::certify_by_verify(rep, robot, a.threads);
   }
   const std::filesystem::path out(a.output);
   catena::app::write_file_atomically(out, catena::workspace::to_json_text(rep));
@@ -128,50 +108,25 @@ namespace catena::app {
 
 using workspace::Report;
 
-// A report is called certified only when verify/, which trusts nothing the tracer proved,
-// accepts every item of it; otherwise it goes out marked uncertified, with the count refused.
-void certify_by_verify(Report& rep, const Robot& robot, int threads) {
+namespace {
+verify::VerifyOptions verify_options(int threads) {
   verify::VerifyOptions vo;
-  vo.robot = &robot;
   vo.threads = threads;
   vo.progress = [](const std::string& stage, const std::string& msg) { progress(stage, msg); };
-  verify::VerificationResult v;
-  const auto t0 = std::chrono::steady_clock::now();
+  return vo;
+}
+}  // namespace
+
+void certify_by_verify(Report& rep, const Robot& robot, int threads) {
   try {
-    v = verify::verify_report(rep, vo);
+    verify::certify_by_verify(rep, robot, verify_options(threads));
   } catch (const verify::InputError& e) {
     throw InputError(e.what());
-  }
-  rep.timings["verify"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  rep.counts["verified_items"] = v.certified + v.not_certified;
-  rep.counts["verified_certified"] = v.certified;
-  rep.counts["verified_not_certified"] = v.not_certified;
-  // Per kind (vertex, piece, end_point, crossing, arc, border, ...): what a reader of the report
-  // needs to see which part of it verify could not prove.
-  for (const auto& [kind, cn] : v.by_kind) {
-    rep.counts["verified_" + kind] = cn.first;
-    rep.counts["verified_" + kind + "_refused"] = cn.second;
-  }
-  if (!v.all_certified()) {
-    rep.slice.certified = false;
-    rep.notes.push_back("verify refused " + std::to_string(v.not_certified) + " of " +
-                        std::to_string(v.certified + v.not_certified) +
-                        " items (catena verify lists them): the report is not certified");
-  } else {
-    std::ostringstream os;
-    os << "verify (double intervals) certified all " << v.certified
-       << " items; Hausdorff bound of the polygon to the true border " << v.hausdorff << " m";
-    rep.notes.push_back(os.str());
   }
 }
 
 void verify_or_note(Report& rep, const Robot& robot, int threads) {
-  try {
-    certify_by_verify(rep, robot, threads);
-  } catch (const InputError& e) {
-    rep.slice.certified = false;  // verify cannot re-prove it: the report is not called certified
-    rep.notes.push_back(std::string("not verified: ") + e.what());
-  }
+  verify::verify_or_note(rep, robot, verify_options(threads));
 }
 
 }  // namespace catena::app

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "catena/verify/verify.hpp"
+#include "catena/verify/certify.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
@@ -39,15 +39,6 @@ struct VerifyArgs {
 };
 
 int run_verify(const VerifyArgs& a) {
-  if (a.threads < 1) throw InputError("--threads must be at least 1");
-  if (a.precision != 53 && a.precision != 113 && a.precision != 256)
-    throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(a.precision) + ")");
-  if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
-  if (!(a.max_tolerance > 0.0 && a.max_tolerance < 1.0)) throw InputError("--max-tolerance must be in (0, 1)");
-  if (!(a.max_hausdorff >= 0.0)) throw InputError("--max-hausdorff must be >= 0");
-  if (a.max_bisections < 0 || a.max_bisections > 20)
-    throw InputError("--max-bisections must be in 0..20 (got " + std::to_string(a.max_bisections) + ")");
-  const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerifyOptions o;
   o.precision = a.precision;
   o.threads = a.threads;
@@ -59,6 +50,12 @@ int run_verify(const VerifyArgs& a) {
   o.pieces = !a.no_pieces;
   o.robot_file = a.robot;
   o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
+  try {
+    catena::verify::check_options(o);
+  } catch (const catena::verify::InputError& e) {
+    throw InputError(e.what());
+  }
+  const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerificationResult res;
   try {
     res = catena::verify::verify_report(rep, o);

@@ -5,6 +5,7 @@ add_library(catena_robots STATIC
   src/minmax.cpp
   src/redundant.cpp
   src/ik_enumeration.cpp
+  src/request.cpp
 )
 add_library(catena::robots ALIAS catena_robots)
 target_include_directories(catena_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

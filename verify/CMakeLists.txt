@@ -7,6 +7,7 @@ add_library(catena_verify STATIC
   src/verify_interval_8.cpp
   src/verify_mpfr_8.cpp
   src/compare.cpp
+  src/certify.cpp
 )
 add_library(catena::verify ALIAS catena_verify)
 target_include_directories(catena_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

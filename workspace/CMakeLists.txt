@@ -6,6 +6,7 @@ add_library(catena_workspace STATIC
   src/ideal.cpp
   src/regions.cpp
   src/tracer.cpp
+  src/trace_request.cpp
   src/trace_extremal.cpp
   src/trace_continuation.cpp
   src/trace_completion.cpp

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "catena/robots/kkt_systems.hpp"
+#include "catena/workspace/step.hpp"
 #include "items.hpp"
 #include "catena/verify/multipliers.hpp"
 
@@ -1231,15 +1232,19 @@ struct Runner {
   template <class F>
   void parallel(std::size_t count, const F& f, const char* stage) {
     std::atomic<std::size_t> done{0};
+    std::atomic<bool> stop{false};
     const int threads = std::max(1, ctx.opt.threads);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
     for (long i = 0; i < long(count); ++i) {
+      if (stop.load(std::memory_order_relaxed)) continue;
       scope();
       f(std::size_t(i));
       const std::size_t d = ++done;
       if (ctx.opt.progress && omp_get_thread_num() == 0 && (d % 500 == 0 || d == count))
         ctx.opt.progress(stage, std::to_string(d) + "/" + std::to_string(count));
+      if (ctx.opt.cancelled && omp_get_thread_num() == 0 && ctx.opt.cancelled()) stop = true;
     }
+    if (stop) throw workspace::Cancelled();
     if (ctx.opt.progress) ctx.opt.progress(stage, std::to_string(count) + "/" + std::to_string(count));
   }
 

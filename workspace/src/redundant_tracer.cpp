@@ -70,6 +70,7 @@ StepResult<NN> certified_step(const Make& make, double p, const std::array<doubl
                               double order, double eps0, const std::vector<double>& floor, const StepOptions& opt,
                               double& next) {
   constexpr int N = int(NN);
+  throw_if_cancelled(opt);
   StepResult<NN> r;
   const std::vector<double> scale = unknown_scale(z, floor);
   auto factor = [&](double h, double lo, double hi) { return std::clamp(std::pow(0.25 / h, 1.0 / order), lo, hi); };
@@ -172,6 +173,7 @@ class RedundantTracer {
   };
 
   void say(const std::string& stage, const std::string& msg) {
+    throw_if_cancelled(sopt_);
     if (opt_.progress) opt_.progress(stage, msg);
   }
   double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }

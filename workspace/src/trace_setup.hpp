@@ -44,6 +44,7 @@ inline StepOptions step_options(const TraceOptions& opt) {
   s.certify = opt.certified;
   s.eps_max = opt.step;
   s.eps_min = opt.certified ? opt.step_min : std::max(opt.step_min, opt.step * 1e-4);
+  s.cancelled = opt.cancelled;
   return s;
 }
 

@@ -153,6 +153,7 @@ class Tracer {
   };
 
   void say(const std::string& stage, const std::string& msg) {
+    throw_if_cancelled(sopt_);
     if (opt_.progress) opt_.progress(stage, msg);
   }
   double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }

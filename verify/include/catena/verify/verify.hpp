@@ -88,6 +88,9 @@ struct VerifyOptions {
   std::filesystem::path robot_file;  // empty: robots/<name>.json of the report's robot
   const Robot* robot = nullptr;      // or the robot itself (the tracer's case)
   std::function<void(const std::string& stage, const std::string& message)> progress;
+  // Polled by the calling thread after each item; when it returns true the remaining items are
+  // skipped and verify_report throws workspace::Cancelled (catena/workspace/step.hpp).
+  std::function<bool()> cancelled;
 };
 
 struct ItemResult {

@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "catena/solvers/kantorovich.hpp"
@@ -15,12 +17,22 @@
 
 namespace catena::workspace {
 
+// A trace stopped from outside (TraceOptions::cancelled): it returns no report.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
 struct StepOptions {
   bool certify = true;
   double eps_min = 1e-6;  // below this a failing test means a singularity
   double eps_max = 0.25;
   NewtonOptions newton{.max_iterations = 30, .step_tolerance = 1e-14};
+  std::function<bool()> cancelled;  // polled before each step: true throws Cancelled
 };
+
+inline void throw_if_cancelled(const StepOptions& opt) {
+  if (opt.cancelled && opt.cancelled()) throw Cancelled();
+}
 
 template <std::size_t N>
 struct StepResult {
@@ -65,6 +77,7 @@ StepResult<NN> continuation_step(const Make& make, double p, const std::array<do
                                  const std::vector<double>& floor, const StepOptions& opt,
                                  const Eigen::Matrix<double, int(NN), 1>* d2zdp2 = nullptr) {
   constexpr int N = int(NN);
+  throw_if_cancelled(opt);
   StepResult<NN> r;
   const std::vector<double> scale = unknown_scale(z, floor);
   for (double eps = eps0; std::fabs(eps) >= opt.eps_min; eps *= 0.5) {

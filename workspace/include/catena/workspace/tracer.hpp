@@ -42,6 +42,10 @@ struct TraceOptions {
   int max_arcs = 200;
   bool crossings = true, singular_curves = true, regions = true;
   std::function<void(const std::string& stage, const std::string& message)> progress;
+  // Polled before every continuation step and progress message, outside parallel regions; when
+  // it returns true the trace stops by throwing Cancelled (step.hpp). A caller that can be
+  // interrupted (the Python package) stops a trace this way.
+  std::function<bool()> cancelled;
 };
 
 // Throws std::invalid_argument (one line) when the start pose is not in the workspace.

@@ -1,0 +1,31 @@
+// What a front end (the catena command, the Python package) asks of a robot and its IK, checked
+// the same way for each: every function throws std::invalid_argument with one line naming the
+// option as the command spells it.
+//
+//   resolve_robot(arg, dir)  a robot file path, or the name of a shipped robot: dir/<arg> or
+//                            dir/<arg>.json.
+//   parse_pose(text)         "x,y,z" or "x,y,z,roll,pitch,yaw" (metres, degrees), every number
+//                            finite: 3 or 6 numbers.
+//   tension_limit(robot, T)  T when given (positive, finite), else the robot file's.
+//   check_enumeration(robot, model, opt)
+//                            the certified enumeration's limits: L_max positive and finite,
+//                            threads >= 1, a 6-cable robot.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "catena/robots/ik_enumeration.hpp"
+#include "catena/robots/model.hpp"
+#include "catena/robots/robot.hpp"
+
+namespace catena {
+
+std::filesystem::path resolve_robot(const std::string& arg, const std::filesystem::path& dir);
+std::vector<double> parse_pose(const std::string& text);
+double tension_limit(const Robot& robot, std::optional<double> T);
+void check_enumeration(const Robot& robot, const CdprModel& model, const IkEnumerationOptions& opt);
+
+}  // namespace catena
