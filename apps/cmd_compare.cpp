@@ -29,6 +29,9 @@ std::string quote(const std::string& s) {
 }
 
 int run_compare(const CompareArgs& a) {
+  const std::string ext = fs::path(a.plot).extension().string();
+  if (!a.plot.empty() && ext != ".png" && ext != ".svg" && ext != ".pdf")
+    throw InputError("--plot must end in .png, .svg or .pdf");
   const auto A = catena::app::read_report(a.a), B = catena::app::read_report(a.b);
   const catena::verify::Comparison c = catena::verify::compare_reports(A, B);
   nlohmann::json j = catena::verify::to_json(c);
@@ -44,7 +47,7 @@ int run_compare(const CompareArgs& a) {
   for (const auto& [n, x, y] : c.counts) std::printf("%-16s A %8ld  B %8ld\n", n.c_str(), x, y);
   if (!a.plot.empty()) {
     const fs::path script = fs::path(CATENA_ROBOTS_DIR).parent_path() / "scripts" / "plot_compare.py";
-    const fs::path tmp = fs::path(a.plot).replace_extension(".tmp.png");
+    const fs::path tmp = fs::path(a.plot).replace_extension(".tmp" + ext);
     const std::string cmd = "/usr/bin/python3 " + quote(script.string()) + " " + quote(a.a) + " " + quote(a.b) + " " +
                             quote(tmp.string());
     if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp)) {
@@ -64,7 +67,7 @@ const bool registered = catena::app::register_command({
       sub.add_option("A", a->a, "first report")->required();
       sub.add_option("B", a->b, "second report")->required();
       sub.add_option("-o,--output", a->output, "diff.json (written atomically)");
-      sub.add_option("--plot", a->plot, "overlay plot (PNG, matplotlib via /usr/bin/python3)");
+      sub.add_option("--plot", a->plot, "overlay plot (.png, .svg or .pdf; matplotlib via /usr/bin/python3)");
       return [a] { return run_compare(*a); };
     }});
 

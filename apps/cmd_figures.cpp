@@ -59,6 +59,12 @@ void save(const fs::path& p, const catena::workspace::Report& rep) {
   catena::app::write_file_atomically(p, catena::workspace::to_json_text(rep));
 }
 
+// A figure of the paper: the PNG of args' -o, and the same figure as SVG and PDF beside it.
+void paper_plot(std::vector<std::string> args) {
+  args.insert(args.end(), {"--also", "svg,pdf"});
+  catena::app::run_plot(args);
+}
+
 int run_figures(const FigArgs& a) {
   if (!a.paper) throw InputError("figures: only --paper is implemented");
   const catena::Robot r = catena::load_robot(catena::app::resolve_robot("marionet-crane"));
@@ -75,9 +81,9 @@ int run_figures(const FigArgs& a) {
   const std::string rep = (dir / "marionet-crane.json").string();
   std::ostringstream notes;
   notes << verified("marionet-crane.json", main);
-  catena::app::run_plot({rep, "-o", (dir / "fig1.png").string(), "--arcs", "first", "--no-regions", "--title",
+  paper_plot({rep, "-o", (dir / "fig1.png").string(), "--arcs", "first", "--no-regions", "--title",
                          "Fig. 1: arcs from the first extremal poses"});
-  catena::app::run_plot({rep, "-o", (dir / "fig2.png").string(), "--no-regions", "--title", "Fig. 2: border after completion"});
+  paper_plot({rep, "-o", (dir / "fig2.png").string(), "--no-regions", "--title", "Fig. 2: border after completion"});
   // Fig. 3 and 4 need a crossing of arcs on two IK sheets. At T = 505 N the certified trace has
   // none: the fold of the IK (where the main sheet meets the second one, the paper's singular
   // curve) passes next to the S4/S5 end-point with max(H4, H5) >= (508 N)^2 all along it, so it
@@ -87,9 +93,9 @@ int run_figures(const FigArgs& a) {
     const auto& c = with.crossings[0];
     std::ostringstream zoom;
     zoom << c.x - 0.4 << "," << c.x + 0.4 << "," << c.y - 0.4 << "," << c.y + 0.4;
-    catena::app::run_plot({path, "-o", (dir / "fig3.png").string(), "--probes", "0", "--title",
+    paper_plot({path, "-o", (dir / "fig3.png").string(), "--probes", "0", "--title",
                            "Fig. 3: H_j along x+, x-, y+, y- from the crossing M" + label});
-    catena::app::run_plot({path, "-o", (dir / "fig4.png").string(), "--zoom=" + zoom.str(), "--title",
+    paper_plot({path, "-o", (dir / "fig4.png").string(), "--zoom=" + zoom.str(), "--title",
                            "Fig. 4: crossing and singular curve" + label});
   };
   if (!main.crossings.empty()) {
@@ -109,7 +115,7 @@ int run_figures(const FigArgs& a) {
       notes << "; drawn from the T = 520 N trace (marionet-crane-T520.json) instead\n";
     }
   }
-  catena::app::run_plot({rep, "-o", (dir / "fig5.png").string(), "--title", "Fig. 5: regions per sheet of IK solutions"});
+  paper_plot({rep, "-o", (dir / "fig5.png").string(), "--title", "Fig. 5: regions per sheet of IK solutions"});
   // Fig. 6: the workspace for L0 <= 25 m (no tension limit in effect) against the one for T = 505 N.
   catena::workspace::TraceOptions o25 = o;
   o25.T = 1e5;
@@ -120,7 +126,7 @@ int run_figures(const FigArgs& a) {
   notes << "fig6: W25 traced with its singular curves (the IK fold bounds its regions)\n";
   notes << verified("marionet-crane-L25.json", w25);
   save(dir / "marionet-crane-L25.json", w25);
-  catena::app::run_plot({(dir / "marionet-crane-L25.json").string(), "-o", (dir / "fig6.png").string(), "--compare", rep,
+  paper_plot({(dir / "marionet-crane-L25.json").string(), "-o", (dir / "fig6.png").string(), "--compare", rep,
                          "--label-a", "W25 (L0 <= 25 m)", "--label-b", "T = 505 N", "--title", "Fig. 6: W25 against T = 505 N"});
   std::ostringstream table;
   table << "stage                               catena [s]   paper (Maple + ALIAS)\n";

@@ -35,6 +35,7 @@ void plot_redundant(const std::vector<std::string>& args) {
   if (script.empty() || !fs::exists(script)) throw InputError("cannot find scripts/plot_redundant.py");
   std::string cmd = (fs::exists("/usr/bin/python3") ? "/usr/bin/python3 '" : "python3 '") + script.string() + "'";
   for (const std::string& a : args) cmd += " '" + a + "'";
+  cmd += " --also svg,pdf";  // every figure of the paper in the three formats
   if (std::system(cmd.c_str()) != 0) throw InputError("the plot script failed: " + cmd);
 }
 

@@ -1,39 +1,26 @@
 #!/usr/bin/python3
-"""Overlay of two workspace reports: plot_compare.py A.json B.json out.png (run by catena compare)."""
-import json
+"""Overlay of two workspace reports: plot_compare.py A.json B.json out.(png|svg|pdf) (run by catena
+compare --plot). A's arcs blue, B's red, in a view that fits both workspaces, the anchors in an
+overview beside it (python/catena/figures.py)."""
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def arcs(path):
-    with open(path) as f:
-        r = json.load(f)
-    return r, [([v["x"] for v in a["vertices"]], [v["y"] for v in a["vertices"]], a) for a in r["arcs"]]
+# python/catena/figures.py of this repository: plain matplotlib, no compiled package needed.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python", "catena"))
+import figures as fg  # noqa: E402
 
 
 def main():
     a_path, b_path, out = sys.argv[1:4]
-    ra, A = arcs(a_path)
-    rb, B = arcs(b_path)
-    fig, ax = plt.subplots(figsize=(8, 8))
-    for xs, ys, arc in A:
-        ax.plot(xs, ys, "-", color="tab:blue", lw=2.0, alpha=0.6)
-    for xs, ys, arc in B:
-        ax.plot(xs, ys, "--", color="tab:red", lw=1.0)
-    for r, c, m in ((ra, "tab:blue", "o"), (rb, "tab:red", "x")):
-        ax.plot([e["x"] for e in r["end_points"]], [e["y"] for e in r["end_points"]], m, color=c, ms=6)
-    ax.plot([], [], "-", color="tab:blue", label="A: " + a_path.split("/")[-1])
-    ax.plot([], [], "--", color="tab:red", label="B: " + b_path.split("/")[-1])
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title("%s, z = %g m" % (ra.get("robot", ""), ra["slice"]["z"]))
-    ax.legend(loc="best")
-    fig.savefig(out, dpi=120, bbox_inches="tight")
+    try:
+        a, b = fg.as_dict(a_path), fg.as_dict(b_path)
+    except ValueError as e:
+        sys.exit(f"plot_compare.py: error: {e}")
+    fg.plot_report(a, out, compare=b, names=("A: " + os.path.basename(a_path), "B: " + os.path.basename(b_path)),
+                   regions=False, title="%s, z = %g m: A against B" % (a.get("robot", ""), a["slice"]["z"]))
 
 
 if __name__ == "__main__":
