@@ -1,5 +1,7 @@
 # Compiler flags shared by every catena target, through the interface target catena_flags.
 add_library(catena_flags INTERFACE)
+# The headers are C++20 (std::bit_cast, concepts): whoever includes them, installed or not.
+target_compile_features(catena_flags INTERFACE cxx_std_20)
 target_compile_options(catena_flags INTERFACE -Wall -Wextra)
 
 # The interval layer rounds with error-free transformations (see interval/README.md):

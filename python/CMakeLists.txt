@@ -3,7 +3,7 @@
 #  - a target of the main build (the top-level CMakeLists.txt adds this folder): the package is
 #    assembled in <build>/python/catena, for the test suite (PYTHONPATH=<build>/python);
 #  - the project of `pip install .` (scikit-build-core, pyproject.toml): it links an installed
-#    catena CMake package when one is given (-C cmake.define.CMAKE_PREFIX_PATH=<prefix>), and
+#    catena CMake package when one is given (--config-settings=cmake.define.CMAKE_PREFIX_PATH=<prefix>), and
 #    otherwise builds the libraries from this repository (add_subdirectory of the parent folder).
 cmake_minimum_required(VERSION 3.25)
 project(catena_python LANGUAGES CXX)
@@ -91,7 +91,7 @@ else()
     set_tests_properties(python_pytest PROPERTIES TIMEOUT 900 ENVIRONMENT
                          "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};CATENA_CLI=$<TARGET_FILE:catena>;MPLBACKEND=Agg")
     add_test(NAME python_pip_install
-             COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pip
+             COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pip
                      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/.. -DCLI=$<TARGET_FILE:catena>
                      -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/pip_install.cmake)
     set_tests_properties(python_pip_install PROPERTIES TIMEOUT 1200 RESOURCE_LOCK install_prefix)

@@ -15,13 +15,17 @@ if(LAUNCHER)
   set(ENV{CMAKE_CXX_COMPILER_LAUNCHER} ${LAUNCHER})
 endif()
 run(${venv}/bin/python -m pip install --disable-pip-version-check -v ${SOURCE}
-    -C cmake.define.CMAKE_PREFIX_PATH=${prefix} -C build-dir=${WORK}/build)
+    --config-settings=cmake.define.CMAKE_PREFIX_PATH=${prefix} --config-settings=build-dir=${WORK}/build)
 file(WRITE ${WORK}/pip.log "${out}")
-if(NOT out MATCHES "links the installed package")
-  message(FATAL_ERROR "pip install did not use the installed catena package (log: ${WORK}/pip.log)")
+# pip's log shows the backend's output only at some verbosities: the build folder says it instead.
+file(STRINGS ${WORK}/build/CMakeCache.txt found REGEX "^catena_DIR:PATH=")
+if(NOT found STREQUAL "catena_DIR:PATH=${prefix}/lib/cmake/catena")
+  message(FATAL_ERROR "pip install did not use the installed catena package (${found})")
 endif()
-if(out MATCHES "catena_interval|catena_workspace\\.dir")
-  message(FATAL_ERROR "pip install compiled the catena libraries again (log: ${WORK}/pip.log)")
+file(GLOB_RECURSE compiled ${WORK}/build/*.o)
+list(FILTER compiled INCLUDE REGEX "/catena_[a-z]+\\.dir/")
+if(compiled)
+  message(FATAL_ERROR "pip install compiled the catena libraries again: ${compiled}")
 endif()
 # Run from WORK, not the repository, so that the installed package is the one imported.
 execute_process(COMMAND ${venv}/bin/python -c

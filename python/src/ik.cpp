@@ -151,24 +151,24 @@ void bind_ik(nb::module_& m) {
       .def_prop_ro("pose", [](const IkResult& r) {
         const auto& p = r.solution.position;
         return to_numpy(std::vector<double>{p.x(), p.y(), p.z()}, {3});
-      }, "(3,): the platform position [m]")
+      }, "(3,): the platform position [m]", nb::rv_policy::automatic)
       .def_prop_ro("q", [](const IkResult& r) { return to_numpy(r.solution.q, {r.solution.q.size() / 3, 3}); },
-                   "(n, 3): Fx, Fz [N] and the unstrained length L0 [m] of each cable")
+                   "(n, 3): Fx, Fz [N] and the unstrained length L0 [m] of each cable", nb::rv_policy::automatic)
       .def_prop_ro("tension_B", [](const IkResult& r) {
         std::vector<double> t;
         for (const auto& c : r.solution.cables) t.push_back(c.tension_B);
         return to_numpy(std::move(t), {r.solution.cables.size()});
-      }, "(n,): tension at the platform end B, sqrt(H_i) [N]")
+      }, "(n,): tension at the platform end B, sqrt(H_i) [N]", nb::rv_policy::automatic)
       .def_prop_ro("tension_A", [](const IkResult& r) {
         std::vector<double> t;
         for (const auto& c : r.solution.cables) t.push_back(c.tension_A);
         return to_numpy(std::move(t), {r.solution.cables.size()});
-      }, "(n,): tension at the winch end A, the largest along the cable [N]")
+      }, "(n,): tension at the winch end A, the largest along the cable [N]", nb::rv_policy::automatic)
       .def_prop_ro("lowest_z", [](const IkResult& r) {
         std::vector<double> t;
         for (const auto& c : r.solution.cables) t.push_back(c.lowest_z);
         return to_numpy(std::move(t), {r.solution.cables.size()});
-      }, "(n,): world altitude of each cable's lowest point [m]")
+      }, "(n,): world altitude of each cable's lowest point [m]", nb::rv_policy::automatic)
       .def_prop_ro("residual", [](const IkResult& r) { return r.solution.residual; },
                    "|f|_inf of the scaled IK residuals")
       .def_prop_ro("residual_cables", [](const IkResult& r) { return r.solution.residual_cables; }, "[m]")
@@ -196,18 +196,18 @@ void bind_ik(nb::module_& m) {
         std::vector<double> flat;
         for (const auto& s : e.solutions) flat.insert(flat.end(), s.q.begin(), s.q.end());
         return to_numpy(std::move(flat), {e.solutions.size(), 6, 3});
-      }, "(k, 6, 3): the Newton point of each certified box, Fx, Fz, L0 per cable")
+      }, "(k, 6, 3): the Newton point of each certified box, Fx, Fz, L0 per cable", nb::rv_policy::automatic)
       .def_prop_ro("boxes", [](const IkEnumeration& e) {
         std::vector<const std::array<Interval, 18>*> bs;
         for (const auto& s : e.solutions) bs.push_back(&s.box);
         for (const auto& u : e.undecided) bs.push_back(&u.box);
         return boxes(bs);
-      }, "(k + u, 18, 2): [lo, hi] of the 18 unknowns (Fx_i, Fz_i, L0_i), the k certified boxes first")
+      }, "(k + u, 18, 2): [lo, hi] of the 18 unknowns (Fx_i, Fz_i, L0_i), the k certified boxes first", nb::rv_policy::automatic)
       .def_prop_ro("certified", [](const IkEnumeration& e) {
         std::vector<char> f(e.solutions.size(), 1);
         f.resize(e.solutions.size() + e.undecided.size(), 0);
         return to_numpy_bool(f);
-      }, "(k + u,): True for a box proven to hold exactly one admissible solution")
+      }, "(k + u,): True for a box proven to hold exactly one admissible solution", nb::rv_policy::automatic)
       .def_prop_ro("reasons", [](const IkEnumeration& e) {
         std::vector<std::string> r(e.solutions.size());
         for (const auto& u : e.undecided) r.push_back(u.reason);
@@ -217,7 +217,7 @@ void bind_ik(nb::module_& m) {
         std::vector<double> w;
         for (const auto& s : e.solutions) w.push_back(s.width);
         return to_numpy(std::move(w), {e.solutions.size()});
-      }, "(k,): largest width of each certified box")
+      }, "(k,): largest width of each certified box", nb::rv_policy::automatic)
       .def_prop_ro("stats", [](const IkEnumeration& e) {
         nb::dict d;
         d["boxes"] = e.stats.boxes;

@@ -61,22 +61,22 @@ void bind_report(nb::module_& m) {
         std::vector<double> flat;
         for (const auto& v : a.vertices) flat.insert(flat.end(), {v.x, v.y});
         return to_numpy(std::move(flat), {a.vertices.size(), 2});
-      }, "(k, 2): the polyline x, y [m]")
+      }, "(k, 2): the polyline x, y [m]", nb::rv_policy::automatic)
       .def_prop_ro("q", [](const Arc& a) {
         std::vector<std::vector<double>> rows;
         for (const auto& v : a.vertices) rows.push_back(v.q);
         return rows_to_numpy(rows, 0);
-      }, "(k, m): the IK unknowns at each vertex")
+      }, "(k, m): the IK unknowns at each vertex", nb::rv_policy::automatic)
       .def_prop_ro("certified", [](const Arc& a) {
         std::vector<char> f;
         for (const auto& v : a.vertices) f.push_back(v.certified);
         return to_numpy_bool(f);
-      }, "(k,): the tracer's Kantorovich certificate of each vertex (verify re-proves them: catena.verify)")
+      }, "(k,): the tracer's Kantorovich certificate of each vertex (verify re-proves them: catena.verify)", nb::rv_policy::automatic)
       .def_prop_ro("residual", [](const Arc& a) {
         std::vector<double> r;
         for (const auto& v : a.vertices) r.push_back(v.residual);
         return to_numpy(std::move(r), {a.vertices.size()});
-      }, "(k,): |f|_inf of the arc's system at each vertex")
+      }, "(k,): |f|_inf of the arc's system at each vertex", nb::rv_policy::automatic)
       .def_ro("start", &Arc::start, "how it started (extremal x+, end-point N, split of arc N, ...)")
       .def_prop_ro("stop", [](const Arc& a) { return std::make_pair(a.stop_forward, a.stop_backward); },
                    "(forward, backward): why the continuation ended each way")
@@ -95,7 +95,7 @@ void bind_report(nb::module_& m) {
       .def_ro("branch", &EndPoint::branch)
       .def_ro("x", &EndPoint::x)
       .def_ro("y", &EndPoint::y)
-      .def_prop_ro("q", [](const EndPoint& e) { return to_numpy(e.q, {e.q.size()}); })
+      .def_prop_ro("q", [](const EndPoint& e) { return to_numpy(e.q, {e.q.size()}); }, nb::rv_policy::automatic)
       .def_prop_ro("leading", [](const EndPoint& e) { return leading(e.leading); })
       .def_ro("arcs", &EndPoint::arcs)
       .def_ro("certified", &EndPoint::certified);
@@ -106,7 +106,7 @@ void bind_report(nb::module_& m) {
       .def_ro("y", &Crossing::y)
       .def_ro("arcs", &Crossing::arcs)
       .def_ro("branches", &Crossing::branches)
-      .def_prop_ro("q", [](const Crossing& c) { return rows_to_numpy(c.q, 0); }, "(2, m): the IK solution of each arc")
+      .def_prop_ro("q", [](const Crossing& c) { return rows_to_numpy(c.q, 0); }, "(2, m): the IK solution of each arc", nb::rv_policy::automatic)
       .def_ro("solved", &Crossing::solved)
       .def_ro("certified", &Crossing::certified);
 
@@ -115,7 +115,7 @@ void bind_report(nb::module_& m) {
       .def_ro("branch", &SingularPoint::branch)
       .def_ro("x", &SingularPoint::x)
       .def_ro("y", &SingularPoint::y)
-      .def_prop_ro("q", [](const SingularPoint& s) { return to_numpy(s.q, {s.q.size()}); })
+      .def_prop_ro("q", [](const SingularPoint& s) { return to_numpy(s.q, {s.q.size()}); }, nb::rv_policy::automatic)
       .def_ro("source", &SingularPoint::source)
       .def_ro("on_curve", &SingularPoint::on_curve);
 
@@ -123,12 +123,12 @@ void bind_report(nb::module_& m) {
                                   "sheet of IK solutions (floating-point classification).")
       .def_ro("id", &Region::id)
       .def_ro("branch", &Region::branch, "the sheet of IK solutions")
-      .def_prop_ro("polygon", [](const Region& r) { return xy_of(r.polygon); }, "(k, 2): counter-clockwise [m]")
+      .def_prop_ro("polygon", [](const Region& r) { return xy_of(r.polygon); }, "(k, 2): counter-clockwise [m]", nb::rv_policy::automatic)
       .def_prop_ro("holes", [](const Region& r) {
         std::vector<Array<double>> h;
         for (const auto& p : r.holes) h.push_back(xy_of(p));
         return h;
-      }, "[(k, 2)]")
+      }, "[(k, 2)]", nb::rv_policy::automatic)
       .def_ro("area", &Region::area, "polygon minus holes [m^2]")
       .def_ro("arcs", &Region::arcs, "the arcs its outer border runs along");
 
@@ -152,22 +152,22 @@ void bind_report(nb::module_& m) {
         d["certified"] = s.certified;
         d["step"] = s.step;
         return d;
-      }, "z, orientation (3 x 3), T, start, L_max, h, model (sagging | ideal), tension (B | A), certified, step")
+      }, "z, orientation (3 x 3), T, start, L_max, h, model (sagging | ideal), tension (B | A), certified, step", nb::rv_policy::automatic)
       .def_prop_ro("certified", [](const Report& r) { return r.slice.certified; },
                    "True only when verify proved every item of the report")
       .def_prop_ro("anchors", [](const Report& r) {
         std::vector<double> flat;
         for (const auto& a : r.anchors) flat.insert(flat.end(), a.begin(), a.end());
         return to_numpy(std::move(flat), {r.anchors.size(), 3});
-      }, "(n, 3): the A_i [m]")
+      }, "(n, 3): the A_i [m]", nb::rv_policy::automatic)
       .def_ro("arcs", &Report::arcs, nb::rv_policy::reference_internal)
       .def_ro("end_points", &Report::end_points, nb::rv_policy::reference_internal)
       .def_ro("crossings", &Report::crossings, nb::rv_policy::reference_internal)
       .def_ro("singular_points", &Report::singular_points, nb::rv_policy::reference_internal)
       .def_ro("regions", &Report::regions, nb::rv_policy::reference_internal)
-      .def_prop_ro("end_point_xy", [](const Report& r) { return xy_points(r.end_points); }, "(m, 2)")
-      .def_prop_ro("crossing_xy", [](const Report& r) { return xy_points(r.crossings); }, "(m, 2)")
-      .def_prop_ro("singular_xy", [](const Report& r) { return xy_points(r.singular_points); }, "(m, 2)")
+      .def_prop_ro("end_point_xy", [](const Report& r) { return xy_points(r.end_points); }, "(m, 2)", nb::rv_policy::automatic)
+      .def_prop_ro("crossing_xy", [](const Report& r) { return xy_points(r.crossings); }, "(m, 2)", nb::rv_policy::automatic)
+      .def_prop_ro("singular_xy", [](const Report& r) { return xy_points(r.singular_points); }, "(m, 2)", nb::rv_policy::automatic)
       .def_ro("union_area", &Report::union_area, "area of the union of the regions over all sheets [m^2]")
       .def_ro("timings", &Report::timings, "seconds per stage")
       .def_ro("counts", &Report::counts)

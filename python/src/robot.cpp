@@ -56,9 +56,9 @@ void bind_robot(nb::module_& m) {
       .def_prop_ro("file", [](const Robot& r) { return r.file.string(); }, "where it was read from ('' for a dict)")
       .def_prop_ro("cables", &Robot::n, "number of cables n")
       .def_prop_ro("anchors", [](const Robot& r) { return points(r.A); },
-                   "(n, 3): the winch output points A_i, world frame [m]")
+                   "(n, 3): the winch output points A_i, world frame [m]", nb::rv_policy::automatic)
       .def_prop_ro("attachments", [](const Robot& r) { return points(r.b); },
-                   "(n, 3): the platform attachment points b_i, platform frame [m]")
+                   "(n, 3): the platform attachment points b_i, platform frame [m]", nb::rv_policy::automatic)
       .def_ro("mass", &Robot::mass, "platform mass [kg]")
       .def_ro("g", &Robot::g, "[m/s^2]")
       .def_ro("tension_limit", &Robot::tension_limit, "the default tension limit T [N]")

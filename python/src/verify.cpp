@@ -76,7 +76,7 @@ void bind_verify(nb::module_& m) {
         std::vector<char> f;
         for (const auto& i : r.items) f.push_back(i.certified);
         return to_numpy_bool(f);
-      }, "(items,): certified, item by item")
+      }, "(items,): certified, item by item", nb::rv_policy::automatic)
       .def("to_json", [](const VerificationResult& r) { return to_json(r).dump(1) + "\n"; },
            "What `catena verify -o` writes.");
 

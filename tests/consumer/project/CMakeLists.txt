@@ -1,7 +1,6 @@
 # Another project that uses the installed catena package: find_package and catena::workspace.
 cmake_minimum_required(VERSION 3.25)
 project(catena_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(catena CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE catena::workspace catena::verify)
