@@ -1,6 +1,6 @@
 # The catena command: one file per subcommand (cmd_*.cpp), each registering itself.
 file(GLOB CATENA_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(catena main.cpp command.cpp ${CATENA_COMMANDS})
+add_executable(catena main.cpp command.cpp output.cpp ${CATENA_COMMANDS})
 target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib robots solvers workspace verify)

@@ -4,13 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
 #include "catena/verify/compare.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -30,11 +30,14 @@ std::string quote(const std::string& s) {
 
 int run_compare(const CompareArgs& a) {
   const auto A = catena::app::read_report(a.a), B = catena::app::read_report(a.b);
+  std::optional<catena::app::OutputFile> out, plot;
+  if (!a.output.empty()) out.emplace(a.output);
+  if (!a.plot.empty()) plot.emplace(a.plot);
   const catena::verify::Comparison c = catena::verify::compare_reports(A, B);
   nlohmann::json j = catena::verify::to_json(c);
   j["a"] = a.a;
   j["b"] = a.b;
-  if (!a.output.empty()) catena::app::write_file_atomically(a.output, j.dump(1) + "\n");
+  if (out) catena::app::commit({{&*out, j.dump(1) + "\n"}});
   std::printf("%-40s %6s %6s %12s\n", "arc (branch, leading)", "A", "B", "Hausdorff [m]");
   for (const auto& m : c.matched)
     std::printf("%-40s %6d %6d %12.3g\n", m.key.c_str(), m.arc_a, m.arc_b, m.hausdorff);
@@ -42,17 +45,12 @@ int run_compare(const CompareArgs& a) {
   for (const auto& [k, id] : c.only_b) std::printf("%-40s %6s %6d %12s\n", k.c_str(), "-", id, "only in B");
   std::printf("union area: A %.6g m^2, B %.6g m^2, difference %.3g m^2\n", c.area_a, c.area_b, c.area_b - c.area_a);
   for (const auto& [n, x, y] : c.counts) std::printf("%-16s A %8ld  B %8ld\n", n.c_str(), x, y);
-  if (!a.plot.empty()) {
+  if (plot) {
     const fs::path script = fs::path(CATENA_ROBOTS_DIR).parent_path() / "scripts" / "plot_compare.py";
-    const fs::path tmp = fs::path(a.plot).replace_extension(".tmp.png");
     const std::string cmd = "/usr/bin/python3 " + quote(script.string()) + " " + quote(a.a) + " " + quote(a.b) + " " +
-                            quote(tmp.string());
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(tmp)) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("the plot script failed (" + script.string() + ")");
-    }
-    fs::rename(tmp, a.plot);
+                            quote(plot->temporary().string());
+    if (std::system(cmd.c_str()) != 0) throw InputError("the plot script failed (" + script.string() + ")");
+    catena::app::commit({{&*plot, std::nullopt}});
   }
   return 0;
 }

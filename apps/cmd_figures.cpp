@@ -10,6 +10,7 @@
 #include "catena/robots/robot.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "common.hpp"
 
 namespace catena::app {
@@ -28,6 +29,7 @@ struct FigArgs {
 };
 
 int verify_threads(const FigArgs& a) {
+  if (a.threads > 256) throw InputError("--threads must lie in 0..256");
   if (a.threads > 0) return a.threads;
   return std::max(1u, std::thread::hardware_concurrency());
 }
@@ -61,6 +63,7 @@ void save(const fs::path& p, const catena::workspace::Report& rep) {
 
 int run_figures(const FigArgs& a) {
   if (!a.paper) throw InputError("figures: only --paper is implemented");
+  verify_threads(a);  // bad --threads refused before the traces
   const catena::Robot r = catena::load_robot(catena::app::resolve_robot("marionet-crane"));
   const fs::path dir(a.out);
   fs::create_directories(dir);

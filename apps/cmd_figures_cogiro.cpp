@@ -19,6 +19,7 @@
 #include "catena/robots/redundant.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "command.hpp"
+#include "output.hpp"
 #include "common.hpp"
 
 namespace catena::app {

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "catena/robots/ik.hpp"
@@ -19,7 +20,9 @@
 #include "catena/robots/model.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_checks.hpp"
 #include "command.hpp"
+#include "common.hpp"
 
 namespace {
 
@@ -30,18 +33,17 @@ struct IkRequest {
   std::string pose;
   bool json = false;
   bool all = false;      // --all: the certified enumeration of every solution
-  double lmax = 100.0;   // --lmax [m]
+  double lmax = 100.0;   // --lmax [m]: the enumeration's bound on L0 (a slice's L_max is the tracer's)
   int threads = 1;       // --threads
   std::string tension = "B";  // --tension: the margin bounds the tension at B or at A
-  double T = std::numeric_limits<double>::quiet_NaN();  // --T [N]; NaN: the robot file's
+  std::optional<double> T;    // --T [N]; not given: the robot file's
 };
 
 // The tension limit of the request: --T, else the robot file's.
 double tension_limit(const IkRequest& req, const catena::Robot& robot) {
-  if (std::isnan(req.T)) return robot.tension_limit;
-  if (!std::isfinite(req.T) || req.T <= 0.0)
-    throw InputError("--T " + std::to_string(req.T) + ": expected a positive finite tension [N]");
-  return req.T;
+  if (!req.T) return robot.tension_limit;
+  if (const std::string p = catena::tension_limit_problem(robot, *req.T); !p.empty()) throw InputError("--T: " + p);
+  return *req.T;
 }
 
 // n > 6: the tension margin at the pose, and the ideal-cable LP margin.
@@ -131,12 +133,8 @@ std::vector<double> parse_pose(const std::string& text) {
 
 // A path, or the name of a shipped robot file (robots/<name>.json).
 catena::Robot load(const std::string& name) {
-  namespace fs = std::filesystem;
-  fs::path p(name);
-  const fs::path shipped = fs::path(CATENA_ROBOTS_DIR) / (name + ".json");
-  if (!fs::exists(p) && p.extension() != ".json" && fs::exists(shipped)) p = shipped;
   try {
-    return catena::load_robot(p);
+    return catena::load_robot(catena::app::resolve_robot(name));
   } catch (const catena::RobotFileError& e) {
     throw InputError(e.what());
   }
@@ -250,13 +248,15 @@ void print_enumeration(const catena::Robot& robot, const std::vector<double>& po
 
 int run_ik_all(const IkRequest& req, const catena::Robot& robot, const std::vector<double>& pose,
                const catena::CdprModel& model, const Eigen::Vector3d& C) {
-  if (!std::isfinite(req.lmax) || req.lmax <= 0.0)
-    throw InputError("--lmax " + std::to_string(req.lmax) + ": expected a positive finite length [m]");
-  if (req.threads < 1) throw InputError("--threads " + std::to_string(req.threads) + ": expected at least 1");
+  const double lmax = req.lmax;
+  if (!(lmax > 0.0 && lmax <= 1e4))
+    throw InputError("--lmax " + std::to_string(lmax) + ": expected a length in (0, 1e4] m");
+  if (req.threads < 1 || req.threads > 256)
+    throw InputError("--threads " + std::to_string(req.threads) + ": expected 1..256");
   if (model.n() != 6) throw InputError("--all: the certified enumeration needs a 6-cable robot, " + robot.name + " has " + std::to_string(model.n()));
   const double T = tension_limit(req, robot);
   catena::IkEnumerationOptions opt;
-  opt.L_max = req.lmax;
+  opt.L_max = lmax;
   opt.threads = req.threads;
   catena::app::progress("ik --all", "enumerating");
   catena::IkEnumeration e;
@@ -266,9 +266,9 @@ int run_ik_all(const IkRequest& req, const catena::Robot& robot, const std::vect
     throw InputError(err.what());
   }
   if (req.json)
-    std::cout << enumeration_json(robot, pose, e, T, req.lmax).dump(2) << "\n";
+    std::cout << enumeration_json(robot, pose, e, T, lmax).dump(2) << "\n";
   else
-    print_enumeration(robot, pose, e, T, req.lmax);
+    print_enumeration(robot, pose, e, T, lmax);
   return 0;
 }
 
@@ -278,8 +278,12 @@ int run_ik(const IkRequest& req) {
   if (pose.size() == 3)
     for (int k = 0; k < 3; ++k) pose.push_back(robot.slice.rpy(k) * 180.0 / M_PI);
   const Eigen::Vector3d rpy = Eigen::Vector3d(pose[3], pose[4], pose[5]) * (M_PI / 180.0);
-  const catena::CdprModel model(robot, rpy);
   const Eigen::Vector3d C(pose[0], pose[1], pose[2]);
+  if (robot.n() > 8)
+    throw InputError(robot.name + ": ik handles robots of 6 to 8 cables, this one has " + std::to_string(robot.n()));
+  if (!(rpy.lpNorm<Eigen::Infinity>() <= 2.0 * M_PI)) throw InputError("--pose: angles must lie in [-360, 360] degrees");
+  if (const std::string p = catena::pose_problem(robot, C, rpy); !p.empty()) throw InputError("--pose: " + p);
+  const catena::CdprModel model(robot, rpy);
   if (req.all) return run_ik_all(req, robot, pose, model, C);
   if (model.n() > 6) {
     const MarginReport m = margin_at(req, robot, model, C);

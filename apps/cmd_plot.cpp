@@ -1,12 +1,11 @@
 // catena plot report.json -o fig.png|svg|pdf: draws a report with scripts/plot_report.py.
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace catena::app {
 
@@ -14,14 +13,13 @@ namespace fs = std::filesystem;
 
 fs::path resolve_robot(const std::string& arg) {
   const fs::path p(arg);
-  if (fs::exists(p)) return p;
-#ifdef CATENA_ROBOTS_DIR
+  std::error_code ec;
+  if (fs::exists(p, ec)) return p;
   for (const std::string& name : {arg, arg + ".json"}) {
     const fs::path q = fs::path(CATENA_ROBOTS_DIR) / name;
-    if (fs::exists(q)) return q;
+    if (fs::exists(q, ec)) return q;
   }
-#endif
-  throw InputError("no robot file '" + arg + "'");
+  return p;  // the reader names it: "<path>: cannot open: No such file or directory"
 }
 
 fs::path plot_script() {
@@ -64,40 +62,23 @@ struct PlotArgs {
 };
 
 int run_plot_command(const PlotArgs& a) {
-  std::ifstream in(a.report);
-  if (!in) throw InputError("cannot read " + a.report);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  catena::workspace::Report rep;
-  try {
-    rep = catena::workspace::report_from_json_text(text);
-  } catch (const std::exception& e) {
-    throw InputError(a.report + ": " + e.what());
-  }
+  const catena::workspace::Report rep = catena::app::read_report(a.report);
   if (a.probes >= 0 && a.probes >= int(rep.crossings.size()))
     throw InputError("--probes " + std::to_string(a.probes) + ": " + a.report + " has " +
                      std::to_string(rep.crossings.size()) + " crossing(s)");
   const std::string ext = fs::path(a.output).extension().string();
   if (ext != ".png" && ext != ".svg" && ext != ".pdf") throw InputError("-o must end in .png, .svg or .pdf");
-  // Draw into a temporary file and rename, so that a failed plot leaves nothing behind.
-  const fs::path out(a.output);
-  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  fs::create_directories(dir);
-  const fs::path tmp = dir / ("." + out.stem().string() + ".tmp" + std::to_string(::getpid()) + ext);
-  std::vector<std::string> args{a.report, "-o", tmp.string()};
+  // The script draws into the temporary, which is renamed only if it succeeds.
+  catena::app::OutputFile out(a.output);
+  std::vector<std::string> args{a.report, "-o", out.temporary().string()};
   if (!a.title.empty()) args.insert(args.end(), {"--title", a.title});
   if (!a.compare.empty()) args.insert(args.end(), {"--compare", a.compare});
   if (!a.zoom.empty()) args.push_back("--zoom=" + a.zoom);  // "=" keeps a negative first bound from reading as an option
   if (a.no_regions) args.push_back("--no-regions");
   if (a.probes >= 0) args.insert(args.end(), {"--probes", std::to_string(a.probes)});
-  try {
-    catena::app::run_plot(args);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-  fs::rename(tmp, out);
-  catena::app::progress("plot", out.string());
+  catena::app::run_plot(args);
+  catena::app::commit({{&out, std::nullopt}});
+  catena::app::progress("plot", out.path().string());
   return 0;
 }
 

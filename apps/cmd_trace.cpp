@@ -1,15 +1,19 @@
 // catena trace ROBOT: the certified border of a horizontal slice of the workspace (paper III).
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_checks.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -17,9 +21,12 @@ using catena::app::InputError;
 
 struct TraceArgs {
   std::string robot, output;
-  double z = NAN, T = NAN, lmax = NAN, hmin = NAN, step = 0.25;
+  // Not given: the robot file's value (L_max, h: none when the file has none, or with --no-lmax, --no-hmin).
+  std::optional<double> z, T, lmax, hmin;
+  double step = 0.25;
   std::string start;
   bool ideal = false, fixed_step = false, exact = false, no_singular = false, no_regions = false;
+  bool no_lmax = false, no_hmin = false;
   int threads = 1;
 };
 
@@ -31,10 +38,10 @@ double finite(double v, const std::string& opt) {
 // Options to tracer options, with the robot file's defaults.
 catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::Robot& r) {
   catena::workspace::TraceOptions o;
-  o.z = std::isnan(a.z) ? r.slice.z : finite(a.z, "--z");
+  o.z = a.z ? finite(*a.z, "--z") : r.slice.z;
   o.rpy = r.slice.rpy;
-  o.T = std::isnan(a.T) ? r.tension_limit : finite(a.T, "--T");
-  if (!(o.T > 0.0)) throw InputError("--T must be positive (got " + std::to_string(o.T) + ")");
+  o.T = a.T ? finite(*a.T, "--T") : r.tension_limit;
+  if (const std::string p = catena::tension_limit_problem(r, o.T); !p.empty()) throw InputError("--T: " + p);
   o.start_x = r.slice.start.x();
   o.start_y = r.slice.start.y();
   if (!a.start.empty()) {
@@ -47,17 +54,34 @@ catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::
     o.start_x = finite(x, "--start x");
     o.start_y = finite(y, "--start y");
   }
-  if (!std::isnan(a.lmax)) {
-    o.L_max = finite(a.lmax, "--lmax");
-    if (!(o.L_max > 0.0)) throw InputError("--lmax must be positive");
+  if (const std::string p = catena::pose_problem(r, {o.start_x, o.start_y, o.z}, o.rpy); !p.empty()) {
+    char pose[96];
+    std::snprintf(pose, sizeof pose, "(%g, %g, %g)", o.start_x, o.start_y, o.z);
+    throw InputError(std::string("the start pose ") + pose + ": " + p);
   }
-  if (!std::isnan(a.hmin)) o.h_min = finite(a.hmin, "--hmin");
+  if (a.lmax && a.no_lmax) throw InputError("--lmax and --no-lmax exclude each other");
+  if (a.hmin && a.no_hmin) throw InputError("--hmin and --no-hmin exclude each other");
+  if (a.lmax) {
+    o.L_max = finite(*a.lmax, "--lmax");
+    if (!(o.L_max > 0.0 && o.L_max <= 1e4)) throw InputError("--lmax must lie in (0, 1e4] m");
+  } else if (!a.no_lmax) {
+    o.L_max = r.slice.L_max;  // infinite: none
+  }
+  if (a.hmin) {
+    o.h_min = finite(*a.hmin, "--hmin");
+    if (!(std::fabs(o.h_min) <= 1e4)) throw InputError("--hmin must lie in [-1e4, 1e4] m");
+  } else if (!a.no_hmin) {
+    o.h_min = r.slice.h_min;  // -infinite: none
+  }
   o.ideal = a.ideal;
   o.certified = !a.fixed_step;
   o.exact_tension = a.exact;
+  // The certified step starts at a quarter of --step and halves down to step_min (1e-6 m), where a
+  // failure means a singular point: a largest step near step_min would report singular points
+  // everywhere, and one of a micrometre would take days.
   o.step = finite(a.step, "--step");
-  if (!(o.step > 0.0) || o.step > 10.0) throw InputError("--step must be in (0, 10] m");
-  if (a.threads < 1) throw InputError("--threads must be at least 1");
+  if (!(o.step >= 0.01 && o.step <= 10.0)) throw InputError("--step must lie in [0.01, 10] m");
+  if (a.threads < 1 || a.threads > 256) throw InputError("--threads must lie in 1..256");
   o.threads = a.threads;
   o.singular_curves = !a.no_singular;
   o.regions = !a.no_regions;
@@ -72,9 +96,20 @@ int run_trace(const TraceArgs& a) {
   } catch (const catena::RobotFileError& e) {
     throw InputError(e.what());
   }
-  if (robot.n() < 6) throw InputError(robot.name + ": the tracer needs at least 6 cables, the robot has " + std::to_string(robot.n()));
+  // 7 cables: the redundant tracer exists but does not finish its extremal searches.
+  if (robot.n() != 6 && robot.n() != 8)
+    throw InputError(robot.name + ": the tracer handles robots of 6 or 8 cables, this one has " + std::to_string(robot.n()));
   const bool redundant = catena::workspace::is_redundant(robot);  // n > 6: paper section IV
   const catena::workspace::TraceOptions o = trace_options(a, robot);
+  // Both outputs are checked and opened before the work: the report and its polylines beside it.
+  const std::filesystem::path out(a.output);
+  if (out.extension() == ".csv")
+    throw InputError("-o " + a.output + ": the report is JSON and its polylines go beside it as .csv; name it .json");
+  std::filesystem::path csv = out;
+  csv.replace_extension(".csv");
+  catena::app::OutputFile json_file(out), csv_file(csv);
+  if (json_file.target().lexically_normal() == csv_file.target().lexically_normal())
+    throw InputError("-o " + a.output + ": the report and its polylines " + csv.string() + " are the same file");
   catena::workspace::Report rep;
   try {
     rep = redundant ? catena::workspace::trace_redundant(robot, o) : catena::workspace::trace(robot, o);
@@ -87,11 +122,8 @@ int run_trace(const TraceArgs& a) {
     else
       catena::app::certify_by_verify(rep, robot, a.threads);
   }
-  const std::filesystem::path out(a.output);
-  catena::app::write_file_atomically(out, catena::workspace::to_json_text(rep));
-  std::filesystem::path csv = out;
-  csv.replace_extension(".csv");
-  catena::app::write_file_atomically(csv, catena::workspace::polylines_csv(rep));
+  catena::app::commit({{&json_file, catena::workspace::to_json_text(rep)},
+                       {&csv_file, catena::workspace::polylines_csv(rep)}});
   std::ostringstream os;
   os << rep.counts["arcs"] << " arcs, " << rep.counts["end_points"] << " end-points, " << rep.counts["crossings"]
      << " crossings, " << rep.counts["singular_points"] << " singular points, " << rep.counts["regions"]
@@ -109,8 +141,10 @@ const bool registered = catena::app::register_command(
        sub.add_option("--z", a->z, "altitude of the slice [m] (default: the robot file's)");
        sub.add_option("--T", a->T, "tension limit [N] (default: the robot file's)");
        sub.add_option("--start", a->start, "start pose x,y [m] (default: the robot file's)");
-       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: none)");
-       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: none)");
+       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
+       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
+       sub.add_flag("--no-lmax", a->no_lmax, "no length limit, whatever the robot file says");
+       sub.add_flag("--no-hmin", a->no_hmin, "no altitude limit, whatever the robot file says");
        sub.add_flag("--ideal", a->ideal, "ideal (massless, inextensible) cables");
        sub.add_flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
        sub.add_flag("--exact-tension", a->exact, "bound the tension at the upper end A, not the paper's H_j");

@@ -2,23 +2,26 @@
 // file alone (verify/verify.hpp). Exit 0 when everything is certified (or --allow-uncertain),
 // 1 when something is not, 2 for bad input.
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
+#include "catena/robots/json_input.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace catena::app {
 
 catena::workspace::Report read_report(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read report " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
   try {
-    return catena::workspace::report_from_json_text(ss.str());
+    text = catena::io::read_input_file(path, std::size_t(1) << 30);
+  } catch (const catena::io::InputFileError& e) {
+    throw InputError(e.what());
+  }
+  try {
+    return catena::workspace::report_from_json_text(text);
   } catch (const std::exception& e) {
     throw InputError(path + ": " + e.what());
   }
@@ -39,7 +42,7 @@ struct VerifyArgs {
 };
 
 int run_verify(const VerifyArgs& a) {
-  if (a.threads < 1) throw InputError("--threads must be at least 1");
+  if (a.threads < 1 || a.threads > 256) throw InputError("--threads must lie in 1..256");
   if (a.precision != 53 && a.precision != 113 && a.precision != 256)
     throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(a.precision) + ")");
   if (!(a.tolerance > 0.0 && a.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
@@ -48,6 +51,8 @@ int run_verify(const VerifyArgs& a) {
   if (a.max_bisections < 0 || a.max_bisections > 20)
     throw InputError("--max-bisections must be in 0..20 (got " + std::to_string(a.max_bisections) + ")");
   const catena::workspace::Report rep = catena::app::read_report(a.report);
+  std::optional<catena::app::OutputFile> out;
+  if (!a.output.empty()) out.emplace(a.output);
   catena::verify::VerifyOptions o;
   o.precision = a.precision;
   o.threads = a.threads;
@@ -65,8 +70,7 @@ int run_verify(const VerifyArgs& a) {
   } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
   }
-  const nlohmann::json out = catena::verify::to_json(res);
-  if (!a.output.empty()) catena::app::write_file_atomically(a.output, out.dump(1) + "\n");
+  if (out) catena::app::commit({{&*out, catena::verify::to_json(res).dump(1) + "\n"}});
   catena::app::progress("verify", std::to_string(res.certified) + " of " + std::to_string(res.items.size()) +
                                       " items certified, Hausdorff bound " + std::to_string(res.hausdorff) + " m");
   std::printf("%-16s %10s %14s\n", "kind", "certified", "not certified");

@@ -1,4 +1,5 @@
-// The registry of catena subcommands and what they share: errors, atomic output, progress.
+// The registry of catena subcommands and what they share: errors, progress (output files:
+// output.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -31,10 +32,6 @@ struct Global {
   bool quiet = false;
 };
 Global& global();
-
-// Writes `content` to `path` through a temporary file in the same folder and a rename, so that
-// a failed run never leaves a half-written file behind.
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 // Progress on stderr ("[stage] count/total"), silent with --quiet.
 void progress(const std::string& stage, const std::string& message);

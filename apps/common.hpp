@@ -10,7 +10,8 @@
 
 namespace catena::app {
 
-// A robot file path, or the name of a shipped robot in robots/ (cmd_plot.cpp).
+// A robot file path, or the name of a shipped robot in robots/ (cmd_plot.cpp); a name that is
+// neither is returned as it is, for the reader to refuse.
 std::filesystem::path resolve_robot(const std::string& arg);
 // Runs scripts/plot_report.py with these arguments (cmd_plot.cpp).
 void run_plot(const std::vector<std::string>& args);

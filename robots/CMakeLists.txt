@@ -1,6 +1,7 @@
 # The CDPR: robot files, the templated kineto-static model, its residual systems and the IK.
 add_library(catena_robots STATIC
   src/robot.cpp
+  src/json_input.cpp
   src/ik.cpp
   src/minmax.cpp
   src/redundant.cpp

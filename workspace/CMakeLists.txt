@@ -2,6 +2,7 @@
 # singular curves, regions, and the report they produce.
 add_library(catena_workspace STATIC
   src/report.cpp
+  src/report_schema.cpp
   src/geometry.cpp
   src/ideal.cpp
   src/regions.cpp

@@ -1,55 +1,21 @@
 // catena ik, run as a user runs it: the model.md values, the JSON shape, and every bad input
 // giving one line on stderr and exit code 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun catena(const std::string& args) {
-  const fs::path tmp = fs::temp_directory_path() / ("catena-cli-" + std::to_string(::getpid()));
-  const std::string cmd = std::string(CATENA_BINARY_DIR "/apps/catena ") + args + " >" + tmp.string() +
-                          ".out 2>" + tmp.string() + ".err";
-  CliRun r;
-  const int status = std::system(cmd.c_str());
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(tmp.string() + ".out");
-  r.err = slurp(tmp.string() + ".err");
-  fs::remove(tmp.string() + ".out");
-  fs::remove(tmp.string() + ".err");
-  return r;
-}
+using catena::test::catena;
+using catena::test::CliRun;
+using catena::test::expect_input_error;
+using catena::test::slurp;
 
 const std::string kMarionet = CATENA_SOURCE_DIR "/robots/marionet-crane.json";
-
-void expect_input_error(const CliRun& r, const std::string& part) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("catena: error: ", 0), 0u) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
-  EXPECT_NE(r.err.find(part), std::string::npos) << "'" << part << "' not in: " << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
-}
 
 TEST(CliIk, TableShowsTheModelMdValues) {
   const CliRun r = catena("ik " + kMarionet + " --pose 2,8,2");
@@ -148,8 +114,7 @@ TEST(CliIk, NonFiniteNumbers) {
 }
 
 TEST(CliIk, UnknownOrBadRobotFile) {
-  expect_input_error(catena("ik /nonexistent/robot.json --pose 2,8,2"),
-                     "/nonexistent/robot.json: cannot open the robot file");
+  expect_input_error(catena("ik /nonexistent/robot.json --pose 2,8,2"), "/nonexistent/robot.json: cannot open");
   const fs::path bad = fs::temp_directory_path() / ("catena-bad-" + std::to_string(::getpid()) + ".json");
   {
     std::string text = slurp(kMarionet);
@@ -162,7 +127,7 @@ TEST(CliIk, UnknownOrBadRobotFile) {
 }
 
 TEST(CliIk, PoseOutsideTheWorkspace) {
-  expect_input_error(catena("ik " + kMarionet + " --pose 40,8,2"), "pose (40,8,2) is outside the workspace: ");
+  expect_input_error(catena("ik " + kMarionet + " --pose 40,8,2"), "outside the anchors' extent in x");
 }
 
 // --all at a pose with a second kineto-static branch (T = 700 N): both certified solutions, one

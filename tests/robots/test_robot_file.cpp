@@ -27,7 +27,8 @@ TEST(RobotFile, ShippedFilesLoadInSiUnits) {
   EXPECT_DOUBLE_EQ(m.b[2].z(), -0.07);
   EXPECT_DOUBLE_EQ(m.slice.z, 2.0);
   EXPECT_DOUBLE_EQ(m.slice.start.y(), 8.0);
-  EXPECT_DOUBLE_EQ(m.slice.L_max, 25.0);
+  EXPECT_TRUE(std::isinf(m.slice.L_max));  // the paper's default slice has no length limit
+  EXPECT_TRUE(std::isinf(m.slice.h_min));
   EXPECT_NEAR(m.cables[0].A0, M_PI * 1e-6, 1e-18);
   EXPECT_DOUBLE_EQ(m.w(0), 0.79 * 9.81);
   EXPECT_DOUBLE_EQ(m.tension_limit, 505.0);
@@ -160,7 +161,7 @@ TEST(RobotFile, RejectsUnreadableAndMalformedFiles) {
     catena::load_robot("/nonexistent/robot.json");
     FAIL();
   } catch (const catena::RobotFileError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/robot.json: cannot open the robot file");
+    EXPECT_STREQ(e.what(), "/nonexistent/robot.json: cannot open: No such file or directory");
   }
 }
 

@@ -82,3 +82,50 @@ TEST(Report, CsvHasOneRowPerVertex) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(csv.find("0,0,tension,4,1,1.5,-2.25,1"), std::string::npos);
 }
+
+// The strict schema (workspace/src/report_schema.cpp): each refusal names the field.
+TEST(Report, StrictSchemaNamesTheField) {
+  const std::string good = to_json_text(sample());
+  auto refused = [&](auto change, const std::string& part) {
+    nlohmann::json j = nlohmann::json::parse(good);
+    change(j);
+    try {
+      report_from_json_text(j.dump());
+      ADD_FAILURE() << "accepted; expected: " << part;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(part), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  };
+  refused([](auto& j) { j["arcs"][0]["vertices"][0]["q"].push_back(1.0); },
+          "field 'arcs[0].vertices[0].q': 19 numbers, expected 18 (3n)");
+  refused([](auto& j) { j["slice"]["L_max"] = -5; }, "field 'slice.L_max': must lie in");
+  refused([](auto& j) { j["slice"]["T"] = 1e300; }, "field 'slice.T': must lie in");
+  refused([](auto& j) { j["slice"]["orientation"].push_back(0.0); }, "field 'slice.orientation': 10 numbers, expected 9");
+  refused([](auto& j) { j["arcs"][0]["colour"] = "red"; }, "field 'arcs[0].colour': unknown field");
+  refused([](auto& j) { j["slice"]["zz"] = 1; }, "field 'slice.zz': unknown field");
+  refused([](auto& j) { j.erase("union_area"); }, "field 'union_area': missing");
+  refused([](auto& j) { j["anchors"].push_back({0, 0, 9}); }, "field 'anchors': 7 points for 6 cables");
+  refused([](auto& j) { j["cables"] = 1000000; }, "field 'cables': must lie in 6..64");
+  refused([](auto& j) { j["arcs"][0]["stop"].push_back("closed"); }, "field 'arcs[0].stop': must be [forward, backward]");
+  refused([](auto& j) { j["end_points"][0]["leading"].push_back({{"kind", "tension"}, {"cable", 1}}); },
+          "field 'end_points[0].leading': 3 constraints, expected 2 (n - 4)");
+  refused([](auto& j) { j["end_points"][0]["leading"][0]["cable"] = 7; }, "field 'end_points[0].leading[0].cable': must lie in 1..6");
+  refused([](auto& j) { j["arcs"].push_back(j["arcs"][0]); }, "field 'arcs[1].id': repeats an earlier id");
+  refused([](auto& j) { j["regions"][0]["polygon"][1] = {1, 2, 3}; }, "field 'regions[0].polygon[1]': 3 numbers, expected 2");
+  refused([](auto& j) { j["arcs"][0]["vertices"][0]["x"] = 1e9; }, "field 'arcs[0].vertices[0].x': must lie in");
+  refused([](auto& j) { j["counts"]["arcs"] = 1.5; }, "field 'counts.arcs': must be an integer");
+  // And the JSON itself: nesting and repeated keys.
+  std::string deep = good;
+  deep.insert(deep.rfind('}'), ", \"x\": " + std::string(100, '[') + std::string(100, ']'));
+  EXPECT_THROW(report_from_json_text(deep), std::runtime_error);
+  std::string twice = good;
+  twice.insert(1, "\"robot\": \"S\",");
+  try {
+    report_from_json_text(twice);
+    ADD_FAILURE() << "a repeated key was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("JSON key 'robot' given twice"), std::string::npos) << e.what();
+  }
+}

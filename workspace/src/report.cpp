@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "catena/robots/json_input.hpp"
+#include "report_schema.hpp"
+
 namespace catena::workspace {
 
 using nlohmann::json;
@@ -247,10 +250,11 @@ std::string to_json_text(const Report& r) { return json(r).dump(1) + "\n"; }
 Report report_from_json_text(const std::string& text) {
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(std::string("malformed JSON: ") + e.what());
+    j = io::parse_json(text);
+  } catch (const io::InputFileError& e) {
+    throw std::runtime_error(e.what());
   }
+  check_report_schema(j);
   try {
     return j.get<Report>();
   } catch (const json::exception& e) {
