@@ -8,6 +8,7 @@
 
 #include "catena/robots/robot.hpp"
 #include "catena/robots/robot_checks.hpp"
+#include "catena/verify/certificate.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "catena/workspace/tracer.hpp"
@@ -172,7 +173,7 @@ void certify_by_verify(Report& rep, const Robot& robot, int threads) {
   verify::VerificationResult v;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    v = verify::verify_report(rep, vo);
+    v = verify::verify_certificate(rep, vo);
   } catch (const verify::InputError& e) {
     throw InputError(e.what());
   }

@@ -1,10 +1,11 @@
-// catena verify REPORT -o verified.json: re-proves every item of a workspace report from the robot
-// file alone (verify/verify.hpp). Exit 0 when everything is certified (or --allow-uncertain),
+// catena verify REPORT -o verified.json: re-proves every item of a workspace report, and the report
+// as a whole, from the robot file alone (verify/certificate.hpp). Exit 0 when everything is certified (or --allow-uncertain),
 // 1 when something is not, 2 for bad input.
 #include <cstdio>
 #include <optional>
 
 #include "catena/robots/json_input.hpp"
+#include "catena/verify/certificate.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
@@ -66,7 +67,7 @@ int run_verify(const VerifyArgs& a) {
   o.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };
   catena::verify::VerificationResult res;
   try {
-    res = catena::verify::verify_report(rep, o);
+    res = catena::verify::verify_certificate(rep, o);
   } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
   }

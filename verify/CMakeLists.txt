@@ -7,6 +7,10 @@ add_library(catena_verify STATIC
   src/verify_interval_8.cpp
   src/verify_mpfr_8.cpp
   src/compare.cpp
+  src/whole.cpp
+  src/whole_topology.cpp
+  src/whole_regions.cpp
+  src/whole_branches.cpp
 )
 add_library(catena::verify ALIAS catena_verify)
 target_include_directories(catena_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
