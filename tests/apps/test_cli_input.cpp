@@ -285,6 +285,29 @@ TEST(CliInput, OutputThroughASymbolicLinkKeepsTheLink) {
   EXPECT_EQ(data, std::vector<std::string>{"v.json"});
 }
 
+// catena verify proves the report as a whole: the default MARIONET-CRANE report with its region's
+// polygon scaled 3 times (its area with it) exits 1 naming the region (it exited 0, "all
+// certified"); emptied of its arcs and end-points, the schema refuses it (exit 2).
+TEST(CliInput, VerifyRefusesATamperedWholeReport) {
+  const Scratch s;
+  const std::string whole = CATENA_SOURCE_DIR "/tests/verify/data/mc505.json";
+  json r = json::parse(catena::test::slurp(whole));
+  json& poly = r["regions"][0]["polygon"];
+  const double ox = poly[0][0], oy = poly[0][1];
+  for (auto& p : poly) p = {ox + 3.0 * (p[0].get<double>() - ox), oy + 3.0 * (p[1].get<double>() - oy)};
+  r["regions"][0]["area"] = 9.0 * r["regions"][0]["area"].get<double>();
+  r["union_area"] = r["regions"][0]["area"];
+  const CliRun v = catena("-q verify " + write(s / "scaled.json", r.dump()) + " --threads 2");
+  EXPECT_EQ(v.code, 1) << v.err;
+  EXPECT_NE(v.out.find("not certified: region arc -1 index 0: region: region 0: edge 0"), std::string::npos) << v.out;
+  json e = json::parse(catena::test::slurp(whole));
+  e["arcs"] = json::array();
+  e["end_points"] = json::array();
+  expect_input_error(catena("-q verify " + write(s / "empty.json", e.dump())), "field 'regions[0].arcs': 4 ids, at most 0");
+  const CliRun ok = catena("-q verify " + whole + " --threads 2");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
 // A run interrupted by a signal removes its temporaries; one killed outright leaves its temporary,
 // and the next run writing that file removes it.
 TEST(CliInput, AKilledRunLeavesNoTemporaryBehind) {
