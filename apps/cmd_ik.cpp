@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "catena/robots/ik.hpp"
@@ -20,7 +21,9 @@
 #include "catena/robots/model.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_checks.hpp"
 #include "command.hpp"
+#include "common.hpp"
 
 namespace {
 
@@ -31,16 +34,16 @@ struct IkRequest {
   std::string pose;
   bool json = false;
   bool all = false;      // --all: the certified enumeration of every solution
-  double lmax = 100.0;   // --lmax [m]
+  double lmax = 100.0;   // --lmax [m]: the enumeration's bound on L0 (a slice's L_max is the tracer's)
   int threads = 1;       // --threads
   std::string tension = "B";  // --tension: the margin bounds the tension at B or at A
-  double T = std::numeric_limits<double>::quiet_NaN();  // --T [N]; NaN: the robot file's
+  std::optional<double> T;    // --T [N]; not given: the robot file's
 };
 
 // The tension limit of the request: --T, else the robot file's (robots/request.hpp).
 double tension_limit(const IkRequest& req, const catena::Robot& robot) {
   try {
-    return catena::tension_limit(robot, std::isnan(req.T) ? std::nullopt : std::optional<double>(req.T));
+    return catena::tension_limit(robot, req.T);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -118,12 +121,8 @@ std::vector<double> parse_pose(const std::string& text) {
 
 // A path, or the name of a shipped robot file (robots/<name>.json).
 catena::Robot load(const std::string& name) {
-  namespace fs = std::filesystem;
-  fs::path p(name);
-  const fs::path shipped = fs::path(CATENA_ROBOTS_DIR) / (name + ".json");
-  if (!fs::exists(p) && p.extension() != ".json" && fs::exists(shipped)) p = shipped;
   try {
-    return catena::load_robot(p);
+    return catena::load_robot(catena::app::resolve_robot(name));
   } catch (const catena::RobotFileError& e) {
     throw InputError(e.what());
   }
@@ -266,8 +265,13 @@ int run_ik(const IkRequest& req) {
   if (pose.size() == 3)
     for (int k = 0; k < 3; ++k) pose.push_back(robot.slice.rpy(k) * 180.0 / M_PI);
   const Eigen::Vector3d rpy = Eigen::Vector3d(pose[3], pose[4], pose[5]) * (M_PI / 180.0);
-  const catena::CdprModel model(robot, rpy);
   const Eigen::Vector3d C(pose[0], pose[1], pose[2]);
+  try {
+    catena::check_ik_pose(robot, C, rpy);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  const catena::CdprModel model(robot, rpy);
   if (req.all) return run_ik_all(req, robot, pose, model, C);
   if (model.n() > 6) {
     const MarginReport m = margin_at(req, robot, model, C);

@@ -1,6 +1,8 @@
 // catena trace ROBOT: the certified border of a horizontal slice of the workspace (paper III).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "catena/robots/robot.hpp"
@@ -8,6 +10,7 @@
 #include "catena/workspace/trace_request.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -15,17 +18,20 @@ using catena::app::InputError;
 
 struct TraceArgs {
   std::string robot, output;
-  double z = NAN, T = NAN, lmax = NAN, hmin = NAN, step = 0.25;
+  // Not given: the robot file's value (L_max, h: none when the file has none, or with --no-lmax, --no-hmin).
+  std::optional<double> z, T, lmax, hmin;
+  double step = 0.25;
   std::string start;
   bool ideal = false, fixed_step = false, exact = false, no_singular = false, no_regions = false;
+  bool no_lmax = false, no_hmin = false;
   int threads = 1;
 };
 
 // Options to tracer options, with the robot file's defaults (workspace/trace_request.hpp).
 catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::Robot& r) {
   catena::workspace::TraceRequest q;
-  if (!std::isnan(a.z)) q.z = a.z;
-  if (!std::isnan(a.T)) q.T = a.T;
+  q.z = a.z;
+  q.T = a.T;
   if (!a.start.empty()) {
     std::istringstream is(a.start);
     double x, y;
@@ -35,8 +41,10 @@ catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::
       throw InputError("--start must be x,y (got '" + a.start + "')");
     q.start = {x, y};
   }
-  if (!std::isnan(a.lmax)) q.L_max = a.lmax;
-  if (!std::isnan(a.hmin)) q.h_min = a.hmin;
+  q.L_max = a.lmax;
+  q.h_min = a.hmin;
+  q.no_L_max = a.no_lmax;
+  q.no_h_min = a.no_hmin;
   q.ideal = a.ideal;
   q.certified = !a.fixed_step;
   q.exact_tension = a.exact;
@@ -61,17 +69,24 @@ int run_trace(const TraceArgs& a) {
   } catch (const catena::RobotFileError& e) {
     throw InputError(e.what());
   }
+  const catena::workspace::TraceOptions o = trace_options(a, robot);
+  // Both outputs are checked and opened before the work: the report and its polylines beside it.
+  const std::filesystem::path out(a.output);
+  if (out.extension() == ".csv")
+    throw InputError("-o " + a.output + ": the report is JSON and its polylines go beside it as .csv; name it .json");
+  std::filesystem::path csv = out;
+  csv.replace_extension(".csv");
+  catena::app::OutputFile json_file(out), csv_file(csv);
+  if (json_file.target().lexically_normal() == csv_file.target().lexically_normal())
+    throw InputError("-o " + a.output + ": the report and its polylines " + csv.string() + " are the same file");
   catena::workspace::Report rep;
   try {
-    rep = catena::verify::trace(robot, trace_options(a, robot));
+    rep = catena::verify::trace(robot, o);
   } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
   }
-  const std::filesystem::path out(a.output);
-  catena::app::write_file_atomically(out, catena::workspace::to_json_text(rep));
-  std::filesystem::path csv = out;
-  csv.replace_extension(".csv");
-  catena::app::write_file_atomically(csv, catena::workspace::polylines_csv(rep));
+  catena::app::commit({{&json_file, catena::workspace::to_json_text(rep)},
+                       {&csv_file, catena::workspace::polylines_csv(rep)}});
   std::ostringstream os;
   os << rep.counts["arcs"] << " arcs, " << rep.counts["end_points"] << " end-points, " << rep.counts["crossings"]
      << " crossings, " << rep.counts["singular_points"] << " singular points, " << rep.counts["regions"]
@@ -89,8 +104,10 @@ const bool registered = catena::app::register_command(
        sub.add_option("--z", a->z, "altitude of the slice [m] (default: the robot file's)");
        sub.add_option("--T", a->T, "tension limit [N] (default: the robot file's)");
        sub.add_option("--start", a->start, "start pose x,y [m] (default: the robot file's)");
-       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: none)");
-       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: none)");
+       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
+       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
+       sub.add_flag("--no-lmax", a->no_lmax, "no length limit, whatever the robot file says");
+       sub.add_flag("--no-hmin", a->no_hmin, "no altitude limit, whatever the robot file says");
        sub.add_flag("--ideal", a->ideal, "ideal (massless, inextensible) cables");
        sub.add_flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
        sub.add_flag("--exact-tension", a->exact, "bound the tension at the upper end A, not the paper's H_j");

@@ -1,24 +1,28 @@
-// catena verify REPORT -o verified.json: re-proves every item of a workspace report from the robot
-// file alone (verify/verify.hpp). Exit 0 when everything is certified (or --allow-uncertain),
+// catena verify REPORT -o verified.json: re-proves every item of a workspace report, and the report
+// as a whole, from the robot file alone (verify/certificate.hpp). Exit 0 when everything is certified (or --allow-uncertain),
 // 1 when something is not, 2 for bad input.
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
+#include "catena/robots/json_input.hpp"
+#include "catena/verify/certificate.hpp"
 #include "catena/verify/certify.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
+#include "output.hpp"
 
 namespace catena::app {
 
 catena::workspace::Report read_report(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read report " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
   try {
-    return catena::workspace::report_from_json_text(ss.str());
+    text = catena::io::read_input_file(path, std::size_t(1) << 30);
+  } catch (const catena::io::InputFileError& e) {
+    throw InputError(e.what());
+  }
+  try {
+    return catena::workspace::report_from_json_text(text);
   } catch (const std::exception& e) {
     throw InputError(path + ": " + e.what());
   }
@@ -39,6 +43,8 @@ struct VerifyArgs {
 };
 
 int run_verify(const VerifyArgs& a) {
+  std::optional<catena::app::OutputFile> out;  // refused before the work, not after
+  if (!a.output.empty()) out.emplace(a.output);
   catena::verify::VerifyOptions o;
   o.precision = a.precision;
   o.threads = a.threads;
@@ -58,12 +64,11 @@ int run_verify(const VerifyArgs& a) {
   const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerificationResult res;
   try {
-    res = catena::verify::verify_report(rep, o);
+    res = catena::verify::verify_certificate(rep, o);
   } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
   }
-  const nlohmann::json out = catena::verify::to_json(res);
-  if (!a.output.empty()) catena::app::write_file_atomically(a.output, out.dump(1) + "\n");
+  if (out) catena::app::commit({{&*out, catena::verify::to_json(res).dump(1) + "\n"}});
   catena::app::progress("verify", std::to_string(res.certified) + " of " + std::to_string(res.items.size()) +
                                       " items certified, Hausdorff bound " + std::to_string(res.hausdorff) + " m");
   std::printf("%-16s %10s %14s\n", "kind", "certified", "not certified");

@@ -38,8 +38,15 @@ std::vector<double> pose_of(const Robot& robot, const std::vector<double>& numbe
   return pose;
 }
 
+// The model at the pose's orientation, once the pose is one the robot can hold (as `catena ik`).
 CdprModel model_at(const Robot& robot, const std::vector<double>& pose) {
-  return CdprModel(robot, Eigen::Vector3d(pose[3], pose[4], pose[5]) * (M_PI / 180.0));
+  const Eigen::Vector3d rpy = Eigen::Vector3d(pose[3], pose[4], pose[5]) * (M_PI / 180.0);
+  try {
+    check_ik_pose(robot, Eigen::Vector3d(pose[0], pose[1], pose[2]), rpy);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  return CdprModel(robot, rpy);
 }
 
 struct IkResult {

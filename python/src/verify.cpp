@@ -1,11 +1,12 @@
 // catena.verify and catena.compare: a report proven again from the robot file alone
-// (verify/verify.hpp), and two reports compared (verify/compare.hpp).
+// (verify/certificate.hpp: its items and the report as a whole), and two reports compared (verify/compare.hpp).
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include "catena/verify/certificate.hpp"
 #include "catena/verify/certify.hpp"
 #include "catena/verify/compare.hpp"
 #include "catena/verify/verify.hpp"
@@ -35,7 +36,7 @@ VerificationResult verify(const workspace::Report& rep, const Robot* robot, cons
   Hook hook(std::move(progress));
   o.progress = hook.progress();
   o.cancelled = hook.cancelled();
-  return run_released(hook, [&] { return verify_report(rep, o); });
+  return run_released(hook, [&] { return verify_certificate(rep, o); });
 }
 
 }  // namespace
@@ -85,7 +86,7 @@ void bind_verify(nb::module_& m) {
         nb::arg("max_tolerance") = 1e-8, nb::arg("max_hausdorff") = 0.0,
         nb::arg("max_bisections") = VerifyOptions{}.max_bisections, nb::arg("pieces") = true,
         nb::arg("hansen_sengupta") = false, nb::arg("progress") = nb::none(),
-        "Proves every item of a report again, from the robot alone (`catena verify`): precision 53 (double "
+        "Proves every item of a report again, and the report as a whole (closed border, regions along the arcs, the start pose's branches), from the robot alone (`catena verify`): precision 53 (double "
         "intervals), 113 or 256 (MPFR bits). robot: a catena.Robot, or robot_file, or the shipped robot of the "
         "report's name. The GIL is released; Ctrl-C stops it after the items in progress.");
 

@@ -109,8 +109,12 @@ def test_verify_refuses_a_moved_vertex(traced):
     doc = json.loads(traced["py"].to_json())
     doc["arcs"][0]["vertices"][10]["x"] += 1e-5
     v = catena.verify(catena.Report.from_json(json.dumps(doc)), pieces=False)
-    bad = [(i.kind, i.arc, i.index) for i in v.items if not i.certified and i.kind != "arc"]
+    # Without pieces, arcs and the claims that rest on them (the regions along the arcs) stay
+    # unproven; of the points, the moved vertex alone is refused.
+    whole = {"arc", "topology", "region", "regions", "branches"}
+    bad = [(i.kind, i.arc, i.index) for i in v.items if not i.certified and i.kind not in whole]
     assert bad == [("vertex", doc["arcs"][0]["id"], 10)]
+    assert not v.all_certified
 
 
 def test_compare_gives_the_command_s_diff(traced, cli, tmp_path):

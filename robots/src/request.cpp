@@ -1,5 +1,7 @@
 #include "catena/robots/request.hpp"
 
+#include "catena/robots/robot_checks.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -17,7 +19,7 @@ std::filesystem::path resolve_robot(const std::string& arg, const std::filesyste
       const fs::path q = dir / name;
       if (fs::exists(q)) return q;
     }
-  throw std::invalid_argument("no robot file '" + arg + "'");
+  return p;
 }
 
 std::vector<double> parse_pose(const std::string& text) {
@@ -43,17 +45,26 @@ std::vector<double> parse_pose(const std::string& text) {
   return v;
 }
 
+void check_ik_pose(const Robot& robot, const Eigen::Vector3d& C, const Eigen::Vector3d& rpy) {
+  if (robot.n() > 8)
+    throw std::invalid_argument(robot.name + ": ik handles robots of 6 to 8 cables, this one has " +
+                                std::to_string(robot.n()));
+  if (!(rpy.lpNorm<Eigen::Infinity>() <= 2.0 * M_PI))
+    throw std::invalid_argument("--pose: angles must lie in [-360, 360] degrees");
+  if (const std::string p = pose_problem(robot, C, rpy); !p.empty()) throw std::invalid_argument("--pose: " + p);
+}
+
 double tension_limit(const Robot& robot, std::optional<double> T) {
   if (!T) return robot.tension_limit;
-  if (!std::isfinite(*T) || *T <= 0.0)
-    throw std::invalid_argument("--T " + std::to_string(*T) + ": expected a positive finite tension [N]");
+  if (const std::string p = tension_limit_problem(robot, *T); !p.empty()) throw std::invalid_argument("--T: " + p);
   return *T;
 }
 
 void check_enumeration(const Robot& robot, const CdprModel& model, const IkEnumerationOptions& opt) {
-  if (!std::isfinite(opt.L_max) || opt.L_max <= 0.0)
-    throw std::invalid_argument("--lmax " + std::to_string(opt.L_max) + ": expected a positive finite length [m]");
-  if (opt.threads < 1) throw std::invalid_argument("--threads " + std::to_string(opt.threads) + ": expected at least 1");
+  if (!(opt.L_max > 0.0 && opt.L_max <= 1e4))
+    throw std::invalid_argument("--lmax " + std::to_string(opt.L_max) + ": expected a length in (0, 1e4] m");
+  if (opt.threads < 1 || opt.threads > 256)
+    throw std::invalid_argument("--threads " + std::to_string(opt.threads) + ": expected 1..256");
   if (model.n() != 6)
     throw std::invalid_argument("--all: the certified enumeration needs a 6-cable robot, " + robot.name + " has " +
                                 std::to_string(model.n()));

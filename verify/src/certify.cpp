@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "catena/verify/certificate.hpp"
 #include "catena/workspace/redundant.hpp"
 
 namespace catena::verify {
@@ -10,7 +11,7 @@ namespace catena::verify {
 using workspace::Report;
 
 void check_options(const VerifyOptions& o) {
-  if (o.threads < 1) throw InputError("--threads must be at least 1");
+  if (o.threads < 1 || o.threads > 256) throw InputError("--threads must lie in 1..256");
   if (o.precision != 53 && o.precision != 113 && o.precision != 256)
     throw InputError("--precision must be 53, 113 or 256 (got " + std::to_string(o.precision) + ")");
   if (!(o.tolerance > 0.0 && o.tolerance < 1.0)) throw InputError("--tolerance must be in (0, 1)");
@@ -21,12 +22,12 @@ void check_options(const VerifyOptions& o) {
 }
 
 // A report is called certified only when verify/, which trusts nothing the tracer proved,
-// accepts every item of it; otherwise it goes out marked uncertified, with the count refused.
+// accepts every item of it and the report as a whole (verify/certificate.hpp); otherwise it goes out marked uncertified, with the count refused.
 void certify_by_verify(Report& rep, const Robot& robot, const VerifyOptions& options) {
   VerifyOptions vo = options;
   vo.robot = &robot;
   const auto t0 = std::chrono::steady_clock::now();
-  const VerificationResult v = verify_report(rep, vo);
+  const VerificationResult v = verify_certificate(rep, vo);
   rep.timings["verify"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.counts["verified_items"] = v.certified + v.not_certified;
   rep.counts["verified_certified"] = v.certified;

@@ -1,8 +1,11 @@
 #include "catena/workspace/trace_request.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include "catena/robots/robot_checks.hpp"
 
 namespace catena::workspace {
 
@@ -14,30 +17,49 @@ double finite(double v, const std::string& opt) {
 }  // namespace
 
 TraceOptions trace_options(const Robot& r, const TraceRequest& a) {
-  if (r.n() < 6)
-    throw std::invalid_argument(r.name + ": the tracer needs at least 6 cables, the robot has " + std::to_string(r.n()));
+  // 7 cables: the redundant tracer exists but does not finish its extremal searches.
+  if (r.n() != 6 && r.n() != 8)
+    throw std::invalid_argument(r.name + ": the tracer handles robots of 6 or 8 cables, this one has " +
+                                std::to_string(r.n()));
   TraceOptions o;
   o.z = a.z ? finite(*a.z, "--z") : r.slice.z;
   o.rpy = r.slice.rpy;
   o.T = a.T ? finite(*a.T, "--T") : r.tension_limit;
-  if (!(o.T > 0.0)) throw std::invalid_argument("--T must be positive (got " + std::to_string(o.T) + ")");
+  if (const std::string p = tension_limit_problem(r, o.T); !p.empty()) throw std::invalid_argument("--T: " + p);
   o.start_x = r.slice.start.x();
   o.start_y = r.slice.start.y();
   if (a.start) {
     o.start_x = finite((*a.start)[0], "--start x");
     o.start_y = finite((*a.start)[1], "--start y");
   }
+  if (const std::string p = pose_problem(r, {o.start_x, o.start_y, o.z}, o.rpy); !p.empty()) {
+    char pose[96];
+    std::snprintf(pose, sizeof pose, "(%g, %g, %g)", o.start_x, o.start_y, o.z);
+    throw std::invalid_argument(std::string("the start pose ") + pose + ": " + p);
+  }
+  if (a.L_max && a.no_L_max) throw std::invalid_argument("--lmax and --no-lmax exclude each other");
+  if (a.h_min && a.no_h_min) throw std::invalid_argument("--hmin and --no-hmin exclude each other");
   if (a.L_max) {
     o.L_max = finite(*a.L_max, "--lmax");
-    if (!(o.L_max > 0.0)) throw std::invalid_argument("--lmax must be positive");
+    if (!(o.L_max > 0.0 && o.L_max <= 1e4)) throw std::invalid_argument("--lmax must lie in (0, 1e4] m");
+  } else if (!a.no_L_max) {
+    o.L_max = r.slice.L_max;  // infinite: none
   }
-  if (a.h_min) o.h_min = finite(*a.h_min, "--hmin");
+  if (a.h_min) {
+    o.h_min = finite(*a.h_min, "--hmin");
+    if (!(std::fabs(o.h_min) <= 1e4)) throw std::invalid_argument("--hmin must lie in [-1e4, 1e4] m");
+  } else if (!a.no_h_min) {
+    o.h_min = r.slice.h_min;  // -infinite: none
+  }
   o.ideal = a.ideal;
   o.certified = a.certified;
   o.exact_tension = a.exact_tension;
+  // The certified step starts at a quarter of --step and halves down to step_min (1e-6 m), where a
+  // failure means a singular point: a largest step near step_min would report singular points
+  // everywhere, and one of a micrometre would take days.
   o.step = finite(a.step, "--step");
-  if (!(o.step > 0.0) || o.step > 10.0) throw std::invalid_argument("--step must be in (0, 10] m");
-  if (a.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  if (!(o.step >= 0.01 && o.step <= 10.0)) throw std::invalid_argument("--step must lie in [0.01, 10] m");
+  if (a.threads < 1 || a.threads > 256) throw std::invalid_argument("--threads must lie in 1..256");
   o.threads = a.threads;
   o.singular_curves = a.singular_curves;
   o.regions = a.regions;

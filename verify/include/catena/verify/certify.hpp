@@ -3,8 +3,8 @@
 //   check_options(options)        the numbers of VerifyOptions, each checked; InputError with one
 //                                 line naming the option as the command spells it.
 //   certify_by_verify(rep, robot, options)
-//                                 runs verify_report on a report the tracer calls certified: it
-//                                 stays certified only when verify accepts every item, and gets
+//                                 runs verify_certificate on a report the tracer calls certified: it
+//                                 stays certified only when verify accepts every item and the whole, and gets
 //                                 counts.verified_* (per kind too), timings.verify and a note.
 //                                 A report verify cannot read throws InputError.
 //   verify_or_note(...)           the same, but such a report goes out uncertified, with a note.

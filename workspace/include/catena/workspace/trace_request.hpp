@@ -2,9 +2,10 @@
 // arguments), before the robot file's defaults fill what it left unset.
 //
 //   trace_options(robot, request) -> TraceOptions
-//     checks the robot's cable count and every number, and throws std::invalid_argument with one line that names the option
-//     as the command spells it ("--T must be positive (got -1.000000)"), so that every front end
-//     reports bad input with the same message.
+//     checks the robot's cable count (6 or 8), every number, and that the robot can hold the
+//     start pose (robots/robot_checks.hpp), and throws std::invalid_argument with one line that
+//     names the option as the command spells it, so that every front end reports bad input with
+//     the same message.
 #pragma once
 
 #include <array>
@@ -18,7 +19,8 @@ namespace catena::workspace {
 struct TraceRequest {
   std::optional<double> z, T;                 // default: the robot file's slice and T
   std::optional<std::array<double, 2>> start;  // default: the robot file's start pose
-  std::optional<double> L_max, h_min;          // default: none
+  std::optional<double> L_max, h_min;          // default: the robot file's slice.L_max, slice.h_min
+  bool no_L_max = false, no_h_min = false;     // no such limit, whatever the robot file says
   bool ideal = false;
   bool certified = true;       // false: --float
   bool exact_tension = false;
