@@ -1,9 +1,11 @@
 #include "catena/verify/certificate.hpp"
 
-#include "whole.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "catena/interval/elementary.hpp"
+#include "catena/interval/interval.hpp"
+#include "whole.hpp"
 
 namespace catena::verify {
 
@@ -48,10 +50,15 @@ bool Whole::on_arc(const workspace::Arc& a, double x, double y) const {
   return false;
 }
 
+// An upper bound, proven: the distance from p to one point a + t (b - a) of the segment, t in
+// [0, 1] (the nearest in floating point), enclosed in outward-rounded intervals.
 double distance_to_segment(double px, double py, double ax, double ay, double bx, double by) {
   const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
   const double t = l2 > 0.0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
+  const Interval T(t);
+  const Interval ex = Interval(px) - (Interval(ax) + T * (Interval(bx) - Interval(ax)));
+  const Interval ey = Interval(py) - (Interval(ay) + T * (Interval(by) - Interval(ay)));
+  return sqrt(sqr(ex) + sqr(ey)).hi();
 }
 
 bool same_point(double x0, double y0, double x1, double y1) {

@@ -41,6 +41,7 @@ struct Whole {
 // a point counts as on a piece within this much more than the piece's Hausdorff bound.
 inline constexpr double kSnap = 2e-7;  // [m]
 
+// An upper bound on the distance from p to the segment [a, b], proven in interval arithmetic.
 double distance_to_segment(double px, double py, double ax, double ay, double bx, double by);
 
 // Two reported points are the same point (an arc's end vertex at its end-point): 1e-9 relative.
