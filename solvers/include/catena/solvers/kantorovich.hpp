@@ -101,28 +101,34 @@ struct ScaledSystem {
   }
 };
 
-// An upper bound of max_i sum_jk |d2 F_i / dx_j dx_k| over the box X, or inf, from nested duals
-// over all N unknowns: N^2 interval derivatives per operation.
+// An upper bound of max_i sum_jk |d2 F_i / dx_j dx_k| over the box X, or inf, from nested duals.
+// One Hessian column j at a time (the outer dual seeds x_j only): a scalar holds 2 (N + 1)
+// intervals instead of (N + 1)^2, so an evaluation needs no more stack than a first-order one.
+// A full nested dual of a 37-unknown system is about 23 kB a scalar, more than an OpenMP
+// worker's stack holds in the system's temporaries.
 template <System S>
 double nested_second_derivative_bound(const S& sys, const Box<Interval, S::N>& X) {
   constexpr int N = S::N, M = S::M;
   using D1 = Dual<Interval, N>;
-  using D2 = Dual<D1, N>;
+  using D2 = Dual<D1, 1>;
+  std::array<double, M> rows{};
   std::array<D2, N> xd;
-  for (int k = 0; k < N; ++k) xd[k] = D2::variable(D1::variable(X[k], k), k);
   std::array<D2, M> fd;
-  sys(xd, fd);
-  double best = 0.0;
-  for (int i = 0; i < M; ++i) {
-    double s = 0.0;
-    for (int j = 0; j < N; ++j)
+  for (int j = 0; j < N; ++j) {
+    for (int k = 0; k < N; ++k) {
+      xd[k] = D2(D1::variable(X[k], k));
+      if (k == j) xd[k].v[0] = D1(Interval(1.0));
+    }
+    sys(xd, fd);
+    for (int i = 0; i < M; ++i)
       for (int k = 0; k < N; ++k) {
-        const Interval& v = fd[i].v[j].v[k];
+        const Interval& v = fd[i].v[0].v[k];  // d2 F_i / dx_j dx_k
         if (v.is_empty()) return rounding::kInf;
-        s = rounding::add_up(s, mag(v));
+        rows[i] = rounding::add_up(rows[i], mag(v));
       }
-    best = std::max(best, s);
   }
+  double best = 0.0;
+  for (double r : rows) best = std::max(best, r);
   return std::isfinite(best) ? best : rounding::kInf;
 }
 
