@@ -295,13 +295,9 @@ RedundantCrossingStats Lister<n>::run() {
 
 RedundantCrossingStats list_redundant_crossings(const CdprModel& model, const std::vector<Constraint>& cons,
                                                 const RedundantCrossingOptions& opt, Report& rep) {
-  switch (model.n()) {
-    case 7: return Lister<7>(model, cons, opt, rep).run();
-    case 8: return Lister<8>(model, cons, opt, rep).run();
-    default:
-      throw std::invalid_argument("crossings of arcs for more than 6 cables: 7 or 8 cables, not " +
-                                  std::to_string(model.n()));
-  }
+  if (model.n() != 8)
+    throw std::invalid_argument("crossings of arcs for more than 6 cables: 8 cables, not " + std::to_string(model.n()));
+  return Lister<8>(model, cons, opt, rep).run();
 }
 
 }  // namespace catena::workspace::detail

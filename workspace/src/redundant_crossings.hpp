@@ -99,7 +99,7 @@ struct RedundantCrossingStats {
   double seconds = 0.0;
 };
 
-// Lists the crossings of the arcs of `rep` (n = 7 or 8 cables: model.n()), appends them to
+// Lists the crossings of the arcs of `rep` (8 cables), appends them to
 // rep.crossings (ids continue rep.crossings), sets rep.counts["crossings"],
 // counts["crossings_certified"], counts["crossing_hits"], counts["crossing_hits_undecided"],
 // timings["crossings"] and adds notes (the figures; the undecided intersections by name).

@@ -594,8 +594,6 @@ void trace_stationary_pieces(const StationaryInput& in, Report& rep, std::map<in
   PieceTracer<n>(in, rep, leading, kkt).run();
 }
 
-template void trace_stationary_pieces<7>(const StationaryInput&, Report&, std::map<int, std::vector<int>>&,
-                                         std::vector<std::vector<int>>&);
 template void trace_stationary_pieces<8>(const StationaryInput&, Report&, std::map<int, std::vector<int>>&,
                                          std::vector<std::vector<int>>&);
 

@@ -1331,13 +1331,11 @@ struct EigenThreads {
 
 Report trace_redundant(const Robot& robot, const TraceOptions& opt) {
   const EigenThreads eigen_threads(opt.threads);
-  switch (robot.n()) {
-    case 7: return RedundantTracer<7>(robot, opt).run();
-    case 8: return RedundantTracer<8>(robot, opt).run();
-    default:
-      throw std::invalid_argument(robot.name + ": the tracer for more than 6 cables handles 7 or 8 cables, not " +
-                                  std::to_string(robot.n()));
-  }
+  // 8 cables only: no 7-cable robot exists to test the tracer on, and verify handles 6 and 8.
+  if (robot.n() != 8)
+    throw std::invalid_argument(robot.name + ": the tracer for more than 6 cables handles 8 cables, not " +
+                                std::to_string(robot.n()));
+  return RedundantTracer<8>(robot, opt).run();
 }
 
 }  // namespace catena::workspace

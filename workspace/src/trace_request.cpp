@@ -17,7 +17,6 @@ double finite(double v, const std::string& opt) {
 }  // namespace
 
 TraceOptions trace_options(const Robot& r, const TraceRequest& a) {
-  // 7 cables: the redundant tracer exists but does not finish its extremal searches.
   if (r.n() != 6 && r.n() != 8)
     throw std::invalid_argument(r.name + ": the tracer handles robots of 6 or 8 cables, this one has " +
                                 std::to_string(r.n()));

@@ -1,4 +1,4 @@
-// The workspace tracer for suspended robots with more than 6 cables (paper section IV), n = 7, 8.
+// The workspace tracer for suspended robots with more than 6 cables (paper section IV), n = 8.
 // At a pose the IK is an (n - 6)-dimensional variety; a border point has n - 5 leading cables
 // (three for COGIRO) at H_j = T^2, and the square system of an arc is BorderSystem<n, n - 5>
 // (25 x 25 for n = 8).
