@@ -72,16 +72,16 @@ int run_verify(const VerifyArgs& a) {
   catena::app::progress("verify", std::to_string(res.certified) + " of " + std::to_string(res.items.size()) +
                                       " items certified, Hausdorff bound " + std::to_string(res.hausdorff) + " m");
   std::printf("%-16s %10s %14s\n", "kind", "certified", "not certified");
-  for (const auto& [kind, n] : res.by_kind) std::printf("%-16s %10d %14d\n", kind.c_str(), n.first, n.second);
+  for (const auto& [kind, n] : res.by_kind) std::printf("%-16s %10d %14d\n", to_string(kind), n.first, n.second);
   // What was proven beyond the kind (border items: lengths outer / inside / undecided; event
   // vertices; points proven in a larger box), then the refusals.
   int noted = 0, retried = 0;
   for (const auto& it : res.items) {
     if (!it.certified || it.note.empty()) continue;
-    const bool show = it.kind == "border" || it.note.rfind("event vertex", 0) == 0;
+    const bool show = it.kind == catena::verify::ItemKind::border || it.note.rfind("event vertex", 0) == 0;
     retried += it.tolerance > a.tolerance;
     if (show && noted++ < 20)
-      std::printf("certified: %s arc %d index %d: %s\n", it.kind.c_str(), it.arc, it.index, it.note.c_str());
+      std::printf("certified: %s arc %d index %d: %s\n", to_string(it.kind), it.arc, it.index, it.note.c_str());
   }
   if (noted > 20) std::printf("(%d more certified items with a note in the output)\n", noted - 20);
   if (retried > 0) std::printf("%d point items proven only in a box larger than --tolerance (see their note)\n", retried);
@@ -90,7 +90,7 @@ int run_verify(const VerifyArgs& a) {
     if (it.certified) continue;
     ++bad;
     if (shown++ < 10)
-      std::printf("not certified: %s arc %d index %d: %s\n", it.kind.c_str(), it.arc, it.index, it.reason.c_str());
+      std::printf("not certified: %s arc %d index %d: %s\n", to_string(it.kind), it.arc, it.index, it.reason.c_str());
   }
   if (bad > 10) std::printf("(%d more not certified, reasons in the output)\n", bad - 10);
   return res.all_certified() || a.allow_uncertain ? 0 : 1;

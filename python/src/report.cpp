@@ -77,6 +77,12 @@ void bind_report(nb::module_& m) {
         for (const auto& v : a.vertices) r.push_back(v.residual);
         return to_numpy(std::move(r), {a.vertices.size()});
       }, "(k,): |f|_inf of the arc's system at each vertex", nb::rv_policy::automatic)
+      .def_prop_ro("hausdorff", [](const Arc& a) {
+        std::vector<double> h;
+        for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) h.push_back(a.vertices[k].hausdorff);
+        return to_numpy(std::move(h), {h.size()});
+      }, "(k - 1,): certified reports: the stated bound on the distance between each segment and the true "
+         "curve [m] (0 when not stated)", nb::rv_policy::automatic)
       .def_ro("start", &Arc::start, "how it started (extremal x+, end-point N, split of arc N, ...)")
       .def_prop_ro("stop", [](const Arc& a) { return std::make_pair(a.stop_forward, a.stop_backward); },
                    "(forward, backward): why the continuation ended each way")

@@ -46,7 +46,9 @@ void bind_verify(nb::module_& m) {
                          "What verify proved of one item of a report. certified: a box around the reported "
                          "numbers holds exactly one solution of the item's own system (pieces: a tube for every "
                          "parameter value; border: the multipliers' signs), in outward-rounded intervals.")
-      .def_ro("kind", &ItemResult::kind, "vertex | piece | end_point | crossing | singular_point | arc | border")
+      .def_prop_ro("kind", [](const ItemResult& i) { return std::string(to_string(i.kind)); },
+                   "vertex | piece | end_point | crossing | singular_point | arc | border | topology | region | "
+                   "regions | branches")
       .def_ro("arc", &ItemResult::arc, "arc id (vertices, pieces, arcs, border), -1 otherwise")
       .def_ro("index", &ItemResult::index, "vertex / piece index within the arc, or the item's id")
       .def_ro("certified", &ItemResult::certified)
@@ -60,7 +62,7 @@ void bind_verify(nb::module_& m) {
       .def_ro("x", &ItemResult::x)
       .def_ro("y", &ItemResult::y)
       .def("__repr__", [](const ItemResult& i) {
-        return "<catena.VerifiedItem " + i.kind + " arc " + std::to_string(i.arc) + " index " +
+        return std::string("<catena.VerifiedItem ") + to_string(i.kind) + " arc " + std::to_string(i.arc) + " index " +
                std::to_string(i.index) + (i.certified ? ": certified>" : ": not certified>");
       });
 
@@ -70,7 +72,11 @@ void bind_verify(nb::module_& m) {
       .def_ro("items", &VerificationResult::items, nb::rv_policy::reference_internal)
       .def_ro("certified", &VerificationResult::certified, "number of items certified")
       .def_ro("not_certified", &VerificationResult::not_certified, "number of items not certified")
-      .def_ro("by_kind", &VerificationResult::by_kind, "kind -> (certified, not certified)")
+      .def_prop_ro("by_kind", [](const VerificationResult& r) {
+        std::map<std::string, std::pair<int, int>> by;
+        for (const auto& [k, n] : r.by_kind) by[to_string(k)] = n;
+        return by;
+      }, "kind -> (certified, not certified)")
       .def_ro("hausdorff", &VerificationResult::hausdorff, "max over certified arcs [m]")
       .def_prop_ro("all_certified", &VerificationResult::all_certified)
       .def_prop_ro("certified_flags", [](const VerificationResult& r) {

@@ -4,6 +4,8 @@ if(TARGET catena::verify)
   catena_test(test_verify_ideal SOURCES test_verify_ideal.cpp LIBS catena::verify)
   catena_test(test_verify_stationary SOURCES test_verify_stationary.cpp LIBS catena::verify)
   catena_test(test_verify_whole SOURCES test_verify_whole.cpp LIBS catena::verify)
+  target_include_directories(test_verify_8 PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_include_directories(test_verify_stationary PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   # The command: exit codes (2: bad input) and output.
   if(TARGET catena)
     set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/mc_z2_subset.json)

@@ -37,13 +37,13 @@ VerificationResult run(const Report& r, VerifyOptions o = {}) { return verify_re
 std::set<std::string> refused(const VerificationResult& v) {
   std::set<std::string> s;
   for (const auto& it : v.items)
-    if (!it.certified) s.insert(it.kind + " " + std::to_string(it.arc) + " " + std::to_string(it.index));
+    if (!it.certified) s.insert(std::string(to_string(it.kind)) + " " + std::to_string(it.arc) + " " + std::to_string(it.index));
   return s;
 }
 
 const ItemResult& find(const VerificationResult& v, const std::string& kind, int arc, int index) {
   for (const auto& it : v.items)
-    if (it.kind == kind && it.arc == arc && it.index == index) return it;
+    if (to_string(it.kind) == kind && it.arc == arc && it.index == index) return it;
   throw std::runtime_error("no item " + kind);
 }
 
@@ -61,17 +61,17 @@ TEST(Verify, EveryItemOfTheTracersReportIsCertifiedInDouble) {
   }
   int vertices = 0;
   for (const auto& a : r.arcs) vertices += int(a.vertices.size());
-  EXPECT_EQ(v.by_kind.at("vertex").first, vertices);
-  EXPECT_EQ(v.by_kind.at("piece").first, vertices - int(r.arcs.size()));
-  EXPECT_EQ(v.by_kind.at("end_point").first, int(r.end_points.size()));
-  EXPECT_EQ(v.by_kind.at("arc").first, int(r.arcs.size()));
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, vertices);
+  EXPECT_EQ(v.by_kind.at(ItemKind::piece).first, vertices - int(r.arcs.size()));
+  EXPECT_EQ(v.by_kind.at(ItemKind::end_point).first, int(r.end_points.size()));
+  EXPECT_EQ(v.by_kind.at(ItemKind::arc).first, int(r.arcs.size()));
   // The tracer's Newton points are accurate: the certified distance to the true solution is
   // far below the box (1e-9 relative), and the polygon follows the border to within millimetres.
   for (const auto& it : v.items) {
-    if (it.kind == "vertex") {
+    if (it.kind == ItemKind::vertex) {
       EXPECT_LT(it.radius, 1e-10);
     }
-    if (it.kind == "arc") {
+    if (it.kind == ItemKind::arc) {
       EXPECT_GT(it.hausdorff, 0.0);
       EXPECT_LT(it.hausdorff, 1e-2);
     }
@@ -191,6 +191,9 @@ TEST(Verify, SwappingTheLeadingCableRefusesTheWholeArcOnly) {
 // Deleting a vertex falsifies nothing: the remaining polygon still follows the true border, so
 // every vertex and the longer piece still certify. What changes is the piece's Hausdorff bound;
 // with a limit between the old and the new bound, exactly the merged piece (and its arc) is refused.
+// A deleted vertex: the merged piece is proven, with a larger bound than either piece it replaces.
+// The statement of its first vertex was made for the shorter piece, so it is refused; in a report
+// that states nothing (not certified), only --max-hausdorff can tell.
 TEST(Verify, DeletingAVertexWidensThePieceBound) {
   Report r = fixture();
   const std::size_t a = arc_index(r, 3);
@@ -199,13 +202,19 @@ TEST(Verify, DeletingAVertexWidensThePieceBound) {
   const double h_old = std::max(find(before, "piece", 3, k - 1).hausdorff, find(before, "piece", 3, k).hausdorff);
   r.arcs[a].vertices.erase(r.arcs[a].vertices.begin() + k);
   const VerificationResult after = run(r);
-  EXPECT_TRUE(after.all_certified());
-  const double h_new = find(after, "piece", 3, k - 1).hausdorff;
-  EXPECT_GT(h_new, h_old);
+  const ItemResult merged = find(after, "piece", 3, k - 1);
+  EXPECT_GT(merged.hausdorff, h_old);
+  EXPECT_EQ(merged.reason.rfind("hausdorff: bound ", 0), 0u) << merged.reason;
+  EXPECT_EQ(refused(after), (std::set<std::string>{"piece 3 " + std::to_string(k - 1), "arc 3 3"}));
+  Report plain = r;
+  plain.slice.certified = false;
+  for (auto& arc : plain.arcs)
+    for (auto& v : arc.vertices) v.hausdorff = 0.0;
+  EXPECT_TRUE(run(plain).all_certified());
   VerifyOptions o;
-  o.max_hausdorff = 0.5 * (h_old + h_new);
+  o.max_hausdorff = 0.5 * (h_old + merged.hausdorff);
   const auto base = refused(run(fixture(), o));
-  const auto got = refused(run(r, o));
+  const auto got = refused(run(plain, o));
   EXPECT_FALSE(base.count("piece 3 " + std::to_string(k - 1)));
   EXPECT_FALSE(base.count("piece 3 " + std::to_string(k)));
   EXPECT_TRUE(got.count("piece 3 " + std::to_string(k - 1)));
@@ -283,8 +292,8 @@ TEST(Verify, FoldEndsAndTheirSingularCurveVerify) {
   ASSERT_EQ(fold_ends(r).size(), 2u);
   const VerificationResult v = run(r);
   for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.arc << " " << it.index << ": " << it.reason;
-  EXPECT_EQ(v.by_kind.at("end_point").first, 2);
-  EXPECT_EQ(v.by_kind.at("vertex").first, int(r.arcs[0].vertices.size()));
+  EXPECT_EQ(v.by_kind.at(ItemKind::end_point).first, 2);
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, int(r.arcs[0].vertices.size()));
   // Independently of verify: at each fold end the stopping constraint is at its bound and J_q is
   // singular (its smallest singular value is tiny against its largest).
   const Robot robot = robot_for_report(r, {});

@@ -15,6 +15,7 @@
 #include "catena/verify/multipliers.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
+#include "stated_bounds.hpp"
 
 namespace {
 
@@ -81,6 +82,7 @@ Report arc_report(const CdprModel& m, const Robot& robot) {
     EXPECT_FALSE(b.q.empty()) << "no border point at y = " << y;
     a.vertices.push_back({b.x, b.y, b.q, false, 0.0});
   }
+  state_pieces(a);
   r.arcs.push_back(a);
   return r;
 }
@@ -93,7 +95,7 @@ const Robot& calibrated() {
 std::set<std::string> refused(const VerificationResult& v) {
   std::set<std::string> s;
   for (const auto& it : v.items)
-    if (!it.certified) s.insert(it.kind + " " + std::to_string(it.index) + ": " + it.reason);
+    if (!it.certified) s.insert(std::string(to_string(it.kind)) + " " + std::to_string(it.index) + ": " + it.reason);
   return s;
 }
 
@@ -107,16 +109,16 @@ TEST(Verify8, ABorderArcWithThreeLeadingCablesIsCertified) {
     for (const auto& x : refused(v)) s += x + "\n";
     return s;
   }();
-  EXPECT_EQ(v.by_kind.at("vertex").first, 3);
-  EXPECT_EQ(v.by_kind.at("piece").first, 2);
-  EXPECT_EQ(v.by_kind.at("arc").first, 1);
-  EXPECT_EQ(v.by_kind.at("border").first, 1);  // the arc is labelled outer: multipliers > 0
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 3);
+  EXPECT_EQ(v.by_kind.at(ItemKind::piece).first, 2);
+  EXPECT_EQ(v.by_kind.at(ItemKind::arc).first, 1);
+  EXPECT_EQ(v.by_kind.at(ItemKind::border).first, 1);  // the arc is labelled outer: multipliers > 0
   // The same at 113 bits.
   VerifyOptions o;
   o.precision = 113;
   o.pieces = false;
   const VerificationResult w = verify_report(r, o);
-  EXPECT_EQ(w.by_kind.at("vertex").first, 3);
+  EXPECT_EQ(w.by_kind.at(ItemKind::vertex).first, 3);
   // At this border point the min-max over the variety equals T (locally): the multipliers of the
   // three leading cables, certified over a box around the vertex, are all positive.
   const auto& v0 = r.arcs[0].vertices[0];
@@ -141,34 +143,34 @@ TEST(Verify8, TamperedCopiesAreRefused) {
     const VerificationResult v = verify_report(t);
     bool vertex1 = false;
     for (const auto& it : v.items)
-      if (it.kind == "vertex" && it.index == 1) vertex1 = !it.certified;
+      if (it.kind == ItemKind::vertex && it.index == 1) vertex1 = !it.certified;
     EXPECT_TRUE(vertex1);
-    EXPECT_EQ(v.by_kind.at("vertex").first, 2);
-    EXPECT_EQ(v.by_kind.at("arc").second, 1);
+    EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 2);
+    EXPECT_EQ(v.by_kind.at(ItemKind::arc).second, 1);
   }
   {  // A vertex moved by a micrometre along the arc's normal.
     Report t = r;
     t.arcs[0].vertices[2].x += 1e-6;
-    EXPECT_EQ(verify_report(t).by_kind.at("vertex").second, 1);
+    EXPECT_EQ(verify_report(t).by_kind.at(ItemKind::vertex).second, 1);
   }
   {  // Another cable in place of a leading one: nothing of the arc holds.
     Report t = r;
     const int c = t.arcs[0].leading[2].cable;
     t.arcs[0].leading[2].cable = c == 1 ? 3 : 1;
     const VerificationResult v = verify_report(t);
-    EXPECT_EQ(v.by_kind.at("vertex").first, 0);
-    EXPECT_EQ(v.by_kind.at("arc").second, 1);
+    EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 0);
+    EXPECT_EQ(v.by_kind.at(ItemKind::arc).second, 1);
   }
   {  // Two leading cables only: an 8-cable arc needs three.
     Report t = r;
     t.arcs[0].leading.pop_back();
     const VerificationResult v = verify_report(t);
-    EXPECT_EQ(v.by_kind.at("vertex").first, 0);
+    EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 0);
   }
   {  // A vertex with 18 unknowns (a 6-cable q).
     Report t = r;
     t.arcs[0].vertices[0].q.resize(18);
-    EXPECT_EQ(verify_report(t).by_kind.at("vertex").second, 1);
+    EXPECT_EQ(verify_report(t).by_kind.at(ItemKind::vertex).second, 1);
   }
   {  // The report's cable count differs from the robot file.
     Report t = r;
@@ -227,6 +229,7 @@ TEST(Verify8, TubesWhoseEnclosuresOverhangEachOtherAreLinked) {
                          -13.284089775796422, 13.900224052110014, 81.92888273228888, -16.548122488384678,
                          14.08925654806619, 154.301669193438, -22.463503729168906, 14.496928015325716},
                         false, 0.0});
+  state_pieces(a);
   r.arcs.push_back(a);
   for (int bits : {53, 113}) {
     VerifyOptions o;
@@ -237,9 +240,9 @@ TEST(Verify8, TubesWhoseEnclosuresOverhangEachOtherAreLinked) {
       for (const auto& x : refused(v)) s += x + "\n";
       return s;
     }();
-    ASSERT_EQ(v.by_kind.at("piece").first, 1);
+    ASSERT_EQ(v.by_kind.at(ItemKind::piece).first, 1);
     for (const auto& it : v.items)
-      if (it.kind == "piece") {
+      if (it.kind == ItemKind::piece) {
         EXPECT_GE(it.boxes, 2);  // the case needs a link between two tubes
         // The curve stays within a few mm of the 6.3 cm chord.
         EXPECT_GT(it.hausdorff, 0.0);
@@ -281,6 +284,7 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
                          0.46141319410367276, 13.721751460467676, 448.6866617625714, -139.9295521194856,
                          11.44761793630517, 457.26199313056816, -94.31639864836717, 11.914257119103546},
                         false, 0.0});
+  state_pieces(a);
   r.arcs.push_back(a);
   const VerificationResult v = verify_report(r);
   EXPECT_TRUE(v.all_certified()) << [&] {
@@ -288,9 +292,9 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
     for (const auto& x : refused(v)) s += x + "\n";
     return s;
   }();
-  EXPECT_EQ(v.by_kind.at("vertex").first, 2);
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 2);
   for (const auto& it : v.items)
-    if (it.kind == "vertex") {
+    if (it.kind == ItemKind::vertex) {
       EXPECT_LE(it.radius, 1e-8);     // the pose is still pinned to 1e-8 m
       EXPECT_EQ(it.tolerance, 1e-9);  // at the tolerance asked for
     }
@@ -298,7 +302,7 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
      // retry in a box of 1e-8).
     Report t = r;
     t.arcs[0].vertices[0].q[16] += 1e-6;
-    EXPECT_EQ(verify_report(t).by_kind.at("vertex").first, 1);
+    EXPECT_EQ(verify_report(t).by_kind.at(ItemKind::vertex).first, 1);
   }
 }
 

@@ -36,13 +36,13 @@ Report load(const std::string& name) {
 std::set<std::string> refused(const VerificationResult& v) {
   std::set<std::string> s;
   for (const auto& it : v.items)
-    if (!it.certified) s.insert(it.kind + " " + std::to_string(it.arc) + " " + std::to_string(it.index));
+    if (!it.certified) s.insert(std::string(to_string(it.kind)) + " " + std::to_string(it.arc) + " " + std::to_string(it.index));
   return s;
 }
 
 const ItemResult& find(const VerificationResult& v, const std::string& kind, int arc, int index) {
   for (const auto& it : v.items)
-    if (it.kind == kind && it.arc == arc && it.index == index) return it;
+    if (to_string(it.kind) == kind && it.arc == arc && it.index == index) return it;
   throw std::runtime_error("no item " + kind);
 }
 
@@ -91,9 +91,9 @@ TEST(VerifyIdeal, EightCableReportWithSlackLeadingConstraintsIsCertified) {
   const VerificationResult v = verify_report(r);
   int arcs = 0;
   for (const auto& it : v.items) {
-    if (it.kind == "border") continue;  // the outer-border test (multipliers) is checked below
+    if (it.kind == ItemKind::border) continue;  // the outer-border test (multipliers) is checked below
     EXPECT_TRUE(it.certified) << it.kind << " " << it.arc << " " << it.index << ": " << it.reason;
-    arcs += it.kind == "arc";
+    arcs += it.kind == ItemKind::arc;
   }
   EXPECT_EQ(arcs, 2);
   for (const auto& e : r.end_points) EXPECT_TRUE(find(v, "end_point", -1, e.id).certified);

@@ -23,6 +23,7 @@
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
+#include "stated_bounds.hpp"
 
 namespace {
 
@@ -91,6 +92,7 @@ const Piece& piece() {
       v.q.insert(v.q.end(), u.begin() + F::MU, u.end());
       a.vertices.push_back(v);
     }
+    state_pieces(a);
     r.arcs.push_back(a);
     return out;
   }();
@@ -100,13 +102,13 @@ const Piece& piece() {
 std::set<std::string> refused(const VerificationResult& v) {
   std::set<std::string> s;
   for (const auto& it : v.items)
-    if (!it.certified) s.insert(it.kind + " " + std::to_string(it.index));
+    if (!it.certified) s.insert(std::string(to_string(it.kind)) + " " + std::to_string(it.index));
   return s;
 }
 
 const ItemResult& find(const VerificationResult& v, const std::string& kind, int index) {
   for (const auto& it : v.items)
-    if (it.kind == kind && it.index == index) return it;
+    if (to_string(it.kind) == kind && it.index == index) return it;
   throw std::runtime_error("no item " + kind);
 }
 
@@ -116,10 +118,10 @@ TEST(VerifyStationary, APieceWithTwoCablesAtTIsCertified) {
   ASSERT_EQ(p.report.arcs[0].vertices[0].q.size(), std::size_t(24 + 22 + 1));
   const VerificationResult v = verify_report(p.report);
   for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.index << ": " << it.reason;
-  EXPECT_EQ(v.by_kind.at("vertex").first, 3);
-  EXPECT_EQ(v.by_kind.at("piece").first, 2);
-  EXPECT_EQ(v.by_kind.at("arc").first, 1);
-  ASSERT_EQ(v.by_kind.count("border"), 1u);
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 3);
+  EXPECT_EQ(v.by_kind.at(ItemKind::piece).first, 2);
+  EXPECT_EQ(v.by_kind.at(ItemKind::arc).first, 1);
+  ASSERT_EQ(v.by_kind.count(ItemKind::border), 1u);
   const ItemResult& b = find(v, "border", 0);
   EXPECT_TRUE(b.certified) << b.reason;
   EXPECT_NE(b.note.find("second-order condition not proven"), std::string::npos) << b.note;
@@ -130,7 +132,7 @@ TEST(VerifyStationary, VerticesAt113Bits) {
   o.precision = 113;
   o.pieces = false;
   const VerificationResult v = verify_report(piece().report, o);
-  EXPECT_EQ(v.by_kind.at("vertex").first, 3);
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 3);
   EXPECT_FALSE(find(v, "border", 0).certified);  // needs the pieces' tubes
 }
 
@@ -182,9 +184,9 @@ TEST(VerifyStationary, EventEndsOfAPieceAreCertified) {
   ASSERT_EQ(r.arcs[0].vertices.size(), 9u);
   const VerificationResult v = verify_report(r);
   for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.index << ": " << it.reason;
-  EXPECT_EQ(v.by_kind.at("vertex").first, 9);
-  EXPECT_EQ(v.by_kind.at("piece").first, 8);
-  EXPECT_EQ(v.by_kind.at("border").first, 1);
+  EXPECT_EQ(v.by_kind.at(ItemKind::vertex).first, 9);
+  EXPECT_EQ(v.by_kind.at(ItemKind::piece).first, 8);
+  EXPECT_EQ(v.by_kind.at(ItemKind::border).first, 1);
   // The ends are events: one more cable at T, as the equation of the event system.
   EXPECT_NE(find(v, "vertex", 0).note.find("H_1 < T^2 at its bound"), std::string::npos) << find(v, "vertex", 0).note;
   EXPECT_NE(find(v, "vertex", 8).note.find("H_3 < T^2 at its bound"), std::string::npos) << find(v, "vertex", 8).note;

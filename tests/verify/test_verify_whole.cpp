@@ -7,6 +7,7 @@
 // T = 505 N, start (2, 8); certified): 4 tension arcs between 4 end-points, one region.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -61,6 +62,14 @@ void expect_refused(const std::vector<ItemResult>& w, const std::string& part) {
   EXPECT_NE(s.find(part), std::string::npos) << "'" << part << "' not among the refusals:\n" << s;
 }
 
+// The reasons of the refused arc items of verify_report, one per line.
+std::string stated_refusals(const Report& r, const VerifyOptions& o) {
+  std::string s;
+  for (const ItemResult& it : verify_report(r, o).items)
+    if (it.kind == ItemKind::arc && !it.certified) s += it.reason + "\n";
+  return s;
+}
+
 std::size_t arc_index(const Report& r, int id) {
   for (std::size_t a = 0; a < r.arcs.size(); ++a)
     if (r.arcs[a].id == id) return a;
@@ -74,10 +83,10 @@ TEST(VerifyWhole, TheTracersReportIsCertifiedAsAWhole) {
   EXPECT_EQ(refusals(w), "");
   int topology = 0, region = 0, regions = 0, branches = 0;
   for (const ItemResult& it : w) {
-    topology += it.kind == "topology";
-    region += it.kind == "region";
-    regions += it.kind == "regions";
-    branches += it.kind == "branches";
+    topology += it.kind == ItemKind::topology;
+    region += it.kind == ItemKind::region;
+    regions += it.kind == ItemKind::regions;
+    branches += it.kind == ItemKind::branches;
   }
   EXPECT_EQ(topology, int(r.arcs.size() + r.end_points.size()));
   EXPECT_EQ(region, int(r.regions.size()));
@@ -199,6 +208,92 @@ TEST(VerifyWhole, BranchesThatTheStartPoseDoesNotHaveAreRefused) {
   expect_refused(w, "branches: the report's counts.ik_solutions is 2, the enumeration finds 1 certified solution(s)");
   r.counts["ik_solutions"] = 1;
   expect_refused(whole(r), "branches: arc 0 is on branch 1, but there are 1 certified IK solution(s) at the start pose");
+}
+
+// Each piece of a certified report states a bound on the distance between its segment and the
+// true curve; verify proves every piece within its statement. Piece 5 of arc 0 states half of
+// what it proves, arc 2 states nothing, and arc 1 lost one vertex in ten (vertices 10, 20, ...):
+// each merged piece must be covered by the statement made for the shorter piece it replaces.
+TEST(VerifyWhole, EachPiecesStatedHausdorffBoundIsProven) {
+  const Report base = mc505();
+  for (const workspace::Arc& a : base.arcs)
+    for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k)
+      ASSERT_GT(a.vertices[k].hausdorff, 0.0) << "arc " << a.id << " piece " << k << " states no bound";
+  const auto item = [](const VerificationResult& v, ItemKind kind, int arc, int index) {
+    for (const ItemResult& it : v.items)
+      if (it.kind == kind && it.arc == arc && it.index == index) return it;
+    throw std::runtime_error(std::string("no item ") + to_string(kind));
+  };
+  for (const workspace::Arc& a : base.arcs)
+    for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
+      const ItemResult it = item(items(), ItemKind::piece, a.id, int(k));
+      ASSERT_TRUE(it.certified) << it.reason;
+      EXPECT_LE(it.hausdorff, a.vertices[k].hausdorff);
+    }
+  Report r = base;
+  const std::size_t a0 = arc_index(r, 0), a1 = arc_index(r, 1), a2 = arc_index(r, 2);
+  r.arcs[a0].vertices[5].hausdorff = item(items(), ItemKind::piece, 0, 5).hausdorff / 2.0;
+  for (auto& v : r.arcs[a2].vertices) v.hausdorff = 0.0;
+  auto& v1 = r.arcs[a1].vertices;
+  std::vector<workspace::Vertex> kept;
+  std::vector<int> merged;  // the index in `kept` of each merged piece
+  for (std::size_t k = 0; k < v1.size(); ++k) {
+    if (k % 10 == 0 && k > 0 && k + 1 < v1.size()) {
+      merged.push_back(int(kept.size()) - 1);
+      continue;
+    }
+    kept.push_back(v1[k]);
+  }
+  v1 = kept;
+  const VerificationResult v = verify_report(r, two_threads());
+  EXPECT_EQ(item(v, ItemKind::piece, 0, 5).reason.rfind("hausdorff: bound ", 0), 0u) << item(v, ItemKind::piece, 0, 5).reason;
+  EXPECT_FALSE(item(v, ItemKind::arc, 0, 0).certified);
+  EXPECT_EQ(item(v, ItemKind::piece, 2, 0).reason, "hausdorff: the report states no bound for the piece");
+  int refused = 0;
+  for (int k : merged) refused += !item(v, ItemKind::piece, 1, k).certified;
+  EXPECT_EQ(refused, int(merged.size())) << refused << " of " << merged.size() << " deletions refused";
+  EXPECT_FALSE(item(v, ItemKind::arc, 1, 1).certified);
+  EXPECT_TRUE(item(v, ItemKind::arc, 3, 3).certified) << item(v, ItemKind::arc, 3, 3).reason;
+  // The tracer's own pass states the bounds: a report that states none is not refused for it there.
+  VerifyOptions o = two_threads();
+  o.state_hausdorff = true;
+  Report unstated = base;
+  for (workspace::Arc& a : unstated.arcs)
+    for (auto& x : a.vertices) x.hausdorff = 0.0;
+  EXPECT_EQ(stated_refusals(unstated, o), "");
+}
+
+// A region's loops are simple closed curves: polygons that run along the certified pieces but
+// retrace them (a spike, a polygon walked twice with twice its area, a hole that is the polygon
+// itself with area 0) are refused; before, each edge lay on a piece and the area agreed.
+TEST(VerifyWhole, RegionLoopsMustBeSimple) {
+  const Report base = mc505();
+  ASSERT_GT(base.regions[0].polygon.size(), 20u);
+  {  // a spike: back along edge 10 and forward again
+    Report r = base;
+    auto& poly = r.regions[0].polygon;
+    const auto a = poly[10], b = poly[11];
+    poly.insert(poly.begin() + 12, {a, b});
+    expect_refused(whole(r), "region: region 0: its loop turns back on itself at");
+  }
+  {  // the polygon walked twice
+    Report r = base;
+    auto& poly = r.regions[0].polygon;
+    const auto once = poly;
+    poly.insert(poly.end(), once.begin(), once.end());
+    r.regions[0].area *= 2.0;
+    r.union_area = r.regions[0].area;
+    expect_refused(whole(r), "cross or touch");
+  }
+  {  // a hole that is the polygon, clockwise: area 0
+    Report r = base;
+    auto hole = r.regions[0].polygon;
+    std::reverse(hole.begin(), hole.end());
+    r.regions[0].holes = {hole};
+    r.regions[0].area = 0.0;
+    r.union_area = 0.0;
+    expect_refused(whole(r), "region: region 0: ");
+  }
 }
 
 }  // namespace

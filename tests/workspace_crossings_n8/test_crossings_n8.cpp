@@ -283,7 +283,7 @@ TEST(CrossingsN8, VerifyProvesThemAndRefusesAMovedOne) {
   const verify::VerificationResult v = verify_crossings(r);
   long proven = 0;
   for (const verify::ItemResult& it : v.items) {
-    if (it.kind != "crossing") continue;
+    if (it.kind != verify::ItemKind::crossing) continue;
     const Crossing& c = l.rep.crossings.at(it.index);
     if (c.certified) {
       EXPECT_TRUE(it.certified) << "crossing " << c.id << ": " << it.reason;
@@ -297,7 +297,7 @@ TEST(CrossingsN8, VerifyProvesThemAndRefusesAMovedOne) {
   const verify::VerificationResult w = verify_crossings(moved);
   bool seen = false;
   for (const verify::ItemResult& it : w.items)
-    if (it.kind == "crossing" && it.index == 0) {
+    if (it.kind == verify::ItemKind::crossing && it.index == 0) {
       seen = true;
       EXPECT_FALSE(it.certified);
     }

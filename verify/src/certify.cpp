@@ -1,6 +1,9 @@
 #include "catena/verify/certify.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "catena/verify/certificate.hpp"
@@ -23,11 +26,33 @@ void check_options(const VerifyOptions& o) {
 
 // A report is called certified only when verify/, which trusts nothing the tracer proved,
 // accepts every item of it and the report as a whole (verify/certificate.hpp); otherwise it goes out marked uncertified, with the count refused.
+// The bound a report states for a piece: its proven bound h rounded up to two significant digits
+// (at least 1e-9 m).
+double stated_hausdorff(double h) {
+  h = std::max(h, 1e-9);
+  // m 10^e with m of two digits: the quotient by an exact power of ten is the double nearest to
+  // it, which prints as those two digits.
+  const int e = int(std::floor(std::log10(h))) - 1;
+  const auto value = [e](double m) { return e < 0 ? m / std::pow(10.0, -e) : m * std::pow(10.0, e); };
+  double m = std::ceil(h / std::pow(10.0, e));
+  while (!(value(m) >= h)) m += 1.0;
+  return value(m);
+}
+
 void certify_by_verify(Report& rep, const Robot& robot, const VerifyOptions& options) {
   VerifyOptions vo = options;
   vo.robot = &robot;
+  vo.state_hausdorff = true;
   const auto t0 = std::chrono::steady_clock::now();
   const VerificationResult v = verify_certificate(rep, vo);
+  // Each certified piece states its proven bound; `catena verify` proves it again from the report.
+  std::map<int, workspace::Arc*> by_id;
+  for (workspace::Arc& a : rep.arcs) by_id[a.id] = &a;
+  for (const ItemResult& it : v.items)
+    if (it.kind == ItemKind::piece && it.certified)
+      if (workspace::Arc* a = by_id.count(it.arc) ? by_id[it.arc] : nullptr;
+          a && it.index >= 0 && std::size_t(it.index) + 1 < a->vertices.size() && a->vertices[it.index].hausdorff == 0.0)
+        a->vertices[it.index].hausdorff = stated_hausdorff(it.hausdorff);
   rep.timings["verify"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.counts["verified_items"] = v.certified + v.not_certified;
   rep.counts["verified_certified"] = v.certified;
@@ -35,8 +60,9 @@ void certify_by_verify(Report& rep, const Robot& robot, const VerifyOptions& opt
   // Per kind (vertex, piece, end_point, crossing, arc, border, ...): what a reader of the report
   // needs to see which part of it verify could not prove.
   for (const auto& [kind, cn] : v.by_kind) {
-    rep.counts["verified_" + kind] = cn.first;
-    rep.counts["verified_" + kind + "_refused"] = cn.second;
+    const std::string k = to_string(kind);
+    rep.counts["verified_" + k] = cn.first;
+    rep.counts["verified_" + k + "_refused"] = cn.second;
   }
   if (!v.all_certified()) {
     rep.slice.certified = false;

@@ -11,6 +11,7 @@
 #include <exception>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -105,7 +106,22 @@ inline double hi_of(const Interval& x) { return x.hi(); }
 inline double lo_of(const MpfrInterval& x) { return x.lo_down(); }
 inline double hi_of(const MpfrInterval& x) { return x.hi_up(); }
 
-inline ItemResult make_item(const char* kind, int arc, int index) {
+// A certified report states for each piece a bound on the distance between its segment and the
+// true curve (Vertex::hausdorff of its first vertex); the piece is certified only when its proven
+// bound h is within it. Empty when it is.
+inline std::string stated_hausdorff_refusal(const workspace::Report& rep, const workspace::Vertex& first, double h,
+                                            const VerifyOptions& opt) {
+  if (first.hausdorff > 0.0) {
+    if (h <= first.hausdorff) return {};
+    std::ostringstream os;
+    os << "hausdorff: bound " << h << " m exceeds the " << first.hausdorff << " m the report states";
+    return os.str();
+  }
+  if (!rep.slice.certified || opt.state_hausdorff) return {};
+  return "hausdorff: the report states no bound for the piece";
+}
+
+inline ItemResult make_item(ItemKind kind, int arc, int index) {
   ItemResult it;
   it.kind = kind;
   it.arc = arc;

@@ -169,7 +169,7 @@ struct Runner {
     const workspace::Arc& a = rep.arcs[ai];
     const workspace::Vertex& v = a.vertices[k];
     const ArcInfo& info = arcs[ai];
-    ItemResult it = make_item("vertex", a.id, int(k));
+    ItemResult it = make_item(ItemKind::vertex, a.id, int(k));
     it.x = v.x;
     it.y = v.y;
     VertexState& st = vstate[ai][k];
@@ -378,7 +378,7 @@ struct Runner {
   }
 
   ItemResult end_point(const workspace::EndPoint& e) {
-    ItemResult it = make_item("end_point", -1, e.id);
+    ItemResult it = make_item(ItemKind::end_point, -1, e.id);
     it.x = e.x;
     it.y = e.y;
     std::vector<Limit> lim;
@@ -463,7 +463,7 @@ struct Runner {
   }
 
   ItemResult crossing(const workspace::Crossing& c) {
-    ItemResult it = make_item("crossing", -1, c.id);
+    ItemResult it = make_item(ItemKind::crossing, -1, c.id);
     it.x = c.x;
     it.y = c.y;
     const workspace::Arc* A[2] = {nullptr, nullptr};
@@ -525,7 +525,7 @@ struct Runner {
   }
 
   ItemResult singular_point(const workspace::SingularPoint& p) {
-    ItemResult it = make_item("singular_point", -1, p.id);
+    ItemResult it = make_item(ItemKind::singular_point, -1, p.id);
     it.x = p.x;
     it.y = p.y;
     if constexpr (n != 6) {
@@ -631,7 +631,7 @@ struct Runner {
                       PieceTubes<Fam::N>* keep = nullptr) {
     constexpr int NU = Fam::N;
     const workspace::Arc& a = rep.arcs[ai];
-    ItemResult it = make_item("piece", a.id, int(k));
+    ItemResult it = make_item(ItemKind::piece, a.id, int(k));
     const VertexState& A = vstate[ai][k];
     const VertexState& B = vstate[ai][k + 1];
     it.x = 0.5 * (a.vertices[k].x + a.vertices[k + 1].x);
@@ -1102,7 +1102,7 @@ struct Runner {
   ItemResult border_item(std::size_t ai) const {
     const workspace::Arc& a = rep.arcs[ai];
     const ArcInfo& info = arcs[ai];
-    ItemResult it = make_item("border", a.id, a.id);
+    ItemResult it = make_item(ItemKind::border, a.id, a.id);
     if (!a.vertices.empty()) {
       it.x = a.vertices.front().x;
       it.y = a.vertices.front().y;
@@ -1281,10 +1281,10 @@ struct Runner {
     parallel(jobs.size(), [&](std::size_t i) {
       const Job& j = jobs[i];
       switch (j.kind) {
-        case 0: point[i] = guarded([&] { return vertex(j.a, j.k); }, make_item("vertex", rep.arcs[j.a].id, int(j.k))); break;
-        case 1: point[i] = guarded([&] { return end_point(rep.end_points[j.a]); }, make_item("end_point", -1, rep.end_points[j.a].id)); break;
-        case 2: point[i] = guarded([&] { return crossing(rep.crossings[j.a]); }, make_item("crossing", -1, rep.crossings[j.a].id)); break;
-        default: point[i] = guarded([&] { return singular_point(rep.singular_points[j.a]); }, make_item("singular_point", -1, rep.singular_points[j.a].id));
+        case 0: point[i] = guarded([&] { return vertex(j.a, j.k); }, make_item(ItemKind::vertex, rep.arcs[j.a].id, int(j.k))); break;
+        case 1: point[i] = guarded([&] { return end_point(rep.end_points[j.a]); }, make_item(ItemKind::end_point, -1, rep.end_points[j.a].id)); break;
+        case 2: point[i] = guarded([&] { return crossing(rep.crossings[j.a]); }, make_item(ItemKind::crossing, -1, rep.crossings[j.a].id)); break;
+        default: point[i] = guarded([&] { return singular_point(rep.singular_points[j.a]); }, make_item(ItemKind::singular_point, -1, rep.singular_points[j.a].id));
       }
     }, "verify points");
     // Pass 2: pieces.
@@ -1294,12 +1294,16 @@ struct Runner {
         for (std::size_t k = 0; k + 1 < rep.arcs[a].vertices.size(); ++k) pj.push_back({a, k});
     std::vector<ItemResult> pieces(pj.size());
     parallel(pj.size(), [&](std::size_t i) {
-      pieces[i] = guarded([&] { return piece(pj[i].first, pj[i].second); }, make_item("piece", rep.arcs[pj[i].first].id, int(pj[i].second)));
+      pieces[i] = guarded([&] { return piece(pj[i].first, pj[i].second); }, make_item(ItemKind::piece, rep.arcs[pj[i].first].id, int(pj[i].second)));
+      if (pieces[i].certified) {
+        pieces[i].reason = stated_hausdorff_refusal(rep, rep.arcs[pj[i].first].vertices[pj[i].second], pieces[i].hausdorff, ctx.opt);
+        pieces[i].certified = pieces[i].reason.empty();
+      }
     }, "verify pieces");
     // Pass 3: in report order, each arc's vertices, pieces and the arc itself.
     std::size_t vi = 0, pi = 0;
     for (std::size_t a = 0; a < rep.arcs.size(); ++a) {
-      ItemResult arc = make_item("arc", rep.arcs[a].id, rep.arcs[a].id);
+      ItemResult arc = make_item(ItemKind::arc, rep.arcs[a].id, rep.arcs[a].id);
       arc.certified = true;
       std::string why;
       int bad_v = 0, bad_p = 0;

@@ -10,6 +10,23 @@ namespace catena::verify {
 
 namespace fs = std::filesystem;
 
+const char* to_string(ItemKind k) {
+  switch (k) {
+    case ItemKind::vertex: return "vertex";
+    case ItemKind::piece: return "piece";
+    case ItemKind::end_point: return "end_point";
+    case ItemKind::crossing: return "crossing";
+    case ItemKind::singular_point: return "singular_point";
+    case ItemKind::arc: return "arc";
+    case ItemKind::border: return "border";
+    case ItemKind::topology: return "topology";
+    case ItemKind::region: return "region";
+    case ItemKind::regions: return "regions";
+    case ItemKind::branches: return "branches";
+  }
+  return "?";
+}
+
 Robot robot_for_report(const workspace::Report& report, const VerifyOptions& options) {
   if (options.robot) return *options.robot;
   fs::path file = options.robot_file;
@@ -110,7 +127,7 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
       ++res.not_certified;
       ++k.second;
     }
-    if (it.kind == "arc" && it.certified) res.hausdorff = std::max(res.hausdorff, it.hausdorff);
+    if (it.kind == ItemKind::arc && it.certified) res.hausdorff = std::max(res.hausdorff, it.hausdorff);
   }
   return res;
 }
@@ -118,10 +135,10 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
 nlohmann::json to_json(const VerificationResult& r) {
   using nlohmann::json;
   json by = json::object();
-  for (const auto& [kind, n] : r.by_kind) by[kind] = {{"certified", n.first}, {"not_certified", n.second}};
+  for (const auto& [kind, n] : r.by_kind) by[to_string(kind)] = {{"certified", n.first}, {"not_certified", n.second}};
   json items = json::array();
   for (const ItemResult& it : r.items) {
-    json j = {{"kind", it.kind},
+    json j = {{"kind", to_string(it.kind)},
               {"arc", it.arc >= 0 ? json(it.arc) : json(nullptr)},
               {"index", it.index},
               {"status", it.certified ? "certified" : "not certified"},
@@ -132,7 +149,7 @@ nlohmann::json to_json(const VerificationResult& r) {
               {"x", it.x},
               {"y", it.y}};
     if (it.tolerance > 0.0) j["tolerance"] = it.tolerance;
-    if (it.kind == "piece" || it.kind == "arc") {
+    if (it.kind == ItemKind::piece || it.kind == ItemKind::arc) {
       j["hausdorff"] = it.hausdorff;
       j["boxes"] = it.boxes;
     }

@@ -15,9 +15,9 @@ Whole::Whole(const workspace::Report& r, const Robot& rb, const CdprModel& m, co
              const std::vector<ItemResult>& items)
     : rep(r), robot(rb), model(m), opt(o) {
   for (const ItemResult& it : items) {
-    if (it.kind == "piece") piece[{it.arc, it.index}] = &it;
-    else if (it.kind == "vertex") vertex[{it.arc, it.index}] = &it;
-    else if (it.kind == "arc") arc[it.arc] = &it;
+    if (it.kind == ItemKind::piece) piece[{it.arc, it.index}] = &it;
+    else if (it.kind == ItemKind::vertex) vertex[{it.arc, it.index}] = &it;
+    else if (it.kind == ItemKind::arc) arc[it.arc] = &it;
   }
 }
 

@@ -15,7 +15,7 @@ namespace catena::verify::detail {
 void check_branches(const Whole& w, std::vector<ItemResult>& out) {
   const workspace::Report& r = w.rep;
   ItemResult it;
-  it.kind = "branches";
+  it.kind = ItemKind::branches;
   it.x = r.slice.start_x;
   it.y = r.slice.start_y;
   std::string why;

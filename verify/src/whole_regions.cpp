@@ -8,6 +8,8 @@
 // refined on the true curve near folds (within h of their chord); snap is its merge distance.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -92,6 +94,118 @@ std::string point_text(const P& p) {
   return b;
 }
 
+// The sign of the turn a -> b -> c (orientation of the triangle), +1, -1, or 0 when the interval
+// enclosure of the cross product holds 0.
+int orientation(const P& a, const P& b, const P& c) {
+  const Interval o = (Interval(b[0]) - Interval(a[0])) * (Interval(c[1]) - Interval(a[1])) -
+                     (Interval(b[1]) - Interval(a[1])) * (Interval(c[0]) - Interval(a[0]));
+  return o.lo() > 0.0 ? 1 : o.hi() < 0.0 ? -1 : 0;
+}
+
+// Segments [p, q] and [r, s] are proven disjoint: one of them lies strictly on one side of the
+// other's line, or their boxes are apart.
+bool apart(const P& p, const P& q, const P& r, const P& s) {
+  if (std::max(p[0], q[0]) < std::min(r[0], s[0]) || std::max(r[0], s[0]) < std::min(p[0], q[0]) ||
+      std::max(p[1], q[1]) < std::min(r[1], s[1]) || std::max(r[1], s[1]) < std::min(p[1], q[1]))
+    return true;
+  const int a = orientation(p, q, r), b = orientation(p, q, s);
+  if (a != 0 && a == b) return true;
+  const int c = orientation(r, s, p), d = orientation(r, s, q);
+  return c != 0 && c == d;
+}
+
+struct Edge {
+  P a, b;
+  int loop, k;
+};
+
+// The loops of a region form simple closed curves that do not meet: no two edges cross or touch
+// except consecutive ones at their common vertex (and edges through a vertex the loop visits
+// twice, at exactly that vertex), and consecutive edges do not fold back on each other. Empty when
+// proven; otherwise what was found (or could not be told apart).
+std::string simple_loops(const std::vector<const std::vector<P>*>& loops) {
+  std::vector<Edge> edges;
+  for (int l = 0; l < int(loops.size()); ++l) {
+    const auto& poly = *loops[l];
+    for (int k = 0; k < int(poly.size()); ++k) edges.push_back({poly[k], poly[(k + 1) % poly.size()], l, k});
+  }
+  const auto name = [](const Edge& e) {
+    return "edge " + std::to_string(e.k) + (e.loop == 0 ? "" : " of hole " + std::to_string(e.loop - 1));
+  };
+  for (int l = 0; l < int(loops.size()); ++l) {
+    const auto& poly = *loops[l];
+    const std::size_t n = poly.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const P& a = poly[(k + n - 1) % n];
+      const P& b = poly[k];
+      const P& c = poly[(k + 1) % n];
+      const Interval dot = (Interval(b[0]) - Interval(a[0])) * (Interval(c[0]) - Interval(b[0])) +
+                           (Interval(b[1]) - Interval(a[1])) * (Interval(c[1]) - Interval(b[1]));
+      if (a == b || b == c) return "vertex " + std::to_string(k) + (l == 0 ? "" : " of hole " + std::to_string(l - 1)) + " is repeated";
+      if (orientation(a, b, c) == 0 && !(dot.lo() > 0.0))
+        return "its loop turns back on itself at " + point_text(b);
+    }
+  }
+  // Pairs of edges whose boxes share a cell of a grid (cell: the median edge length).
+  std::vector<double> len;
+  for (const Edge& e : edges) len.push_back(std::max(std::fabs(e.b[0] - e.a[0]), std::fabs(e.b[1] - e.a[1])));
+  std::sort(len.begin(), len.end());
+  const double cell = std::max(len[len.size() / 2], 1e-6);
+  const auto key = [&](double v) { return long(std::floor(std::clamp(v / cell, -1e15, 1e15))); };
+  std::unordered_map<long long, std::vector<int>> grid;
+  for (int i = 0; i < int(edges.size()); ++i) {
+    const Edge& e = edges[i];
+    const long x0 = key(std::min(e.a[0], e.b[0])), x1 = key(std::max(e.a[0], e.b[0]));
+    const long y0 = key(std::min(e.a[1], e.b[1])), y1 = key(std::max(e.a[1], e.b[1]));
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) > (1 << 20)) return name(e) + " spans too much of the plane to be checked";
+    for (long x = x0; x <= x1; ++x)
+      for (long y = y0; y <= y1; ++y) grid[(static_cast<long long>(x) << 32) ^ static_cast<long long>(y & 0xffffffff)].push_back(i);
+  }
+  std::set<std::pair<int, int>> seen;
+  for (const auto& [c, ids] : grid)
+    for (std::size_t u = 0; u < ids.size(); ++u)
+      for (std::size_t v = u + 1; v < ids.size(); ++v) {
+        const int i = std::min(ids[u], ids[v]), j = std::max(ids[u], ids[v]);
+        const Edge &e = edges[i], &f = edges[j];
+        const std::size_t n = loops[e.loop]->size();
+        const bool consecutive = e.loop == f.loop && (f.k == e.k + 1 || (e.k == 0 && f.k + 1 == int(n)));
+        if (consecutive || !seen.insert({i, j}).second) continue;
+        if (apart(e.a, e.b, f.a, f.b)) continue;
+        // A vertex the loops pass through twice (two faces of the region touching at a point):
+        // the edges meet there and nowhere else.
+        const P* shared = e.a == f.a || e.a == f.b ? &e.a : e.b == f.a || e.b == f.b ? &e.b : nullptr;
+        if (shared) {
+          const P& eo = shared == &e.a ? e.b : e.a;
+          const P& fo = *shared == f.a ? f.b : f.a;
+          // The two edges leave the common point in directions that are not the same.
+          if (orientation(*shared, eo, fo) != 0) continue;
+          const Interval dot = (Interval(eo[0]) - Interval((*shared)[0])) * (Interval(fo[0]) - Interval((*shared)[0])) +
+                               (Interval(eo[1]) - Interval((*shared)[1])) * (Interval(fo[1]) - Interval((*shared)[1]));
+          if (dot.hi() < 0.0) continue;  // collinear, leaving in opposite directions
+
+        }
+        return name(e) + " and " + name(f) + " cross or touch near " + point_text(e.a);
+      }
+  return {};
+}
+
+// p lies strictly inside the closed polygon, proven (crossing number with interval orientations);
+// nullopt when a test cannot tell.
+std::optional<bool> inside(const P& p, const std::vector<P>& poly) {
+  bool in = false;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const P& a = poly[k];
+    const P& b = poly[(k + 1) % poly.size()];
+    if ((a[1] > p[1]) == (b[1] > p[1])) continue;
+    const int o = orientation(a, b, p);
+    if (o == 0) return std::nullopt;
+    // Upward edge with p on its left, or downward edge with p on its right: the ray to +x crosses it.
+    if ((b[1] > a[1]) == (o > 0)) in = !in;
+  }
+  return in;
+}
+
+
 }  // namespace
 
 void check_regions(const Whole& w, std::vector<ItemResult>& out) {
@@ -105,7 +219,7 @@ void check_regions(const Whole& w, std::vector<ItemResult>& out) {
   double largest = 0.0, sum = 0.0;
   for (const workspace::Region& r : w.rep.regions) {
     ItemResult it;
-    it.kind = "region";
+    it.kind = ItemKind::region;
     it.index = r.id;
     std::string why;
     const std::set<int> listed(r.arcs.begin(), r.arcs.end());
@@ -149,6 +263,16 @@ void check_regions(const Whole& w, std::vector<ItemResult>& out) {
         }
       }
     }
+    if (why.empty()) why = simple_loops(loops);
+    for (std::size_t l = 1; l < loops.size() && why.empty(); ++l) {
+      const auto in_outer = inside(loops[l]->front(), r.polygon);
+      if (!in_outer || !*in_outer) why = "hole " + std::to_string(l - 1) + " is not proven inside the polygon";
+      for (std::size_t m = 1; m < loops.size() && why.empty(); ++m) {
+        if (m == l) continue;
+        const auto in_other = inside(loops[l]->front(), *loops[m]);
+        if (!in_other || *in_other) why = "hole " + std::to_string(l - 1) + " is not proven outside hole " + std::to_string(m - 1);
+      }
+    }
     if (why.empty()) {
       // The tracer sums its faces' areas; the polygon's shoelace area must agree to rounding.
       const double slack = 1e-9 * std::max(1.0, mag(area));
@@ -181,7 +305,7 @@ void check_regions(const Whole& w, std::vector<ItemResult>& out) {
   // region of its sheet lies along it), and the union's area lies between the largest region's and
   // the sum of all of them.
   ItemResult all;
-  all.kind = "regions";
+  all.kind = ItemKind::regions;
   std::string why;
   // Traced without regions (--no-regions): no region, no area, nothing claimed about them.
   const bool none_claimed = w.rep.regions.empty() && w.rep.union_area == 0.0;

@@ -105,7 +105,7 @@ std::string order_problem(const workspace::Arc& a) {
 void check_topology(const Whole& w, std::vector<ItemResult>& out) {
   for (const workspace::Arc& a : w.rep.arcs) {
     ItemResult it;
-    it.kind = "topology";
+    it.kind = ItemKind::topology;
     it.arc = a.id;
     it.index = a.id;
     std::string why;
@@ -134,7 +134,7 @@ void check_topology(const Whole& w, std::vector<ItemResult>& out) {
   // Each end-point joins the arcs it names, at one of their ends.
   for (const workspace::EndPoint& e : w.rep.end_points) {
     ItemResult it;
-    it.kind = "topology";
+    it.kind = ItemKind::topology;
     it.index = e.id;
     it.x = e.x;
     it.y = e.y;

@@ -87,6 +87,7 @@ void from_json(const json& j, Leading& v) {
 void to_json(json& j, const Vertex& v) {
   j = json{{"x", v.x}, {"y", v.y}, {"q", nums(v.q)}, {"certified", v.certified},
            {"residual", num(v.residual)}};
+  if (v.hausdorff > 0.0) j["hausdorff"] = v.hausdorff;
 }
 void from_json(const json& j, Vertex& v) {
   v.x = j.at("x").get<double>();
@@ -94,6 +95,7 @@ void from_json(const json& j, Vertex& v) {
   v.q = get_nums(j.at("q"));
   v.certified = j.at("certified").get<bool>();
   v.residual = get_num(j, "residual");
+  v.hausdorff = j.contains("hausdorff") ? j.at("hausdorff").get<double>() : 0.0;
 }
 
 void to_json(json& j, const Arc& v) {

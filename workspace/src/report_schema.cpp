@@ -187,7 +187,11 @@ void check_report_schema(const json& j) {
     const json& vs = s.array(arc["vertices"], f + ".vertices");
     for (std::size_t k = 0; k < vs.size(); ++k) {
       const std::string g = Schema::item(f + ".vertices", k);
-      s.fields(vs[k], g, {"x", "y", "q", "certified", "residual"});
+      s.fields(vs[k], g, {"x", "y", "q", "certified", "residual"}, {"hausdorff"});
+      if (vs[k].contains("hausdorff")) {
+        if (k + 1 == vs.size()) s.fail(g + ".hausdorff", "the last vertex starts no piece");
+        s.number(vs[k]["hausdorff"], g + ".hausdorff", 1e-300, kMaxCoordinate);
+      }
       s.number(vs[k]["x"], g + ".x", -kMaxCoordinate, kMaxCoordinate);
       s.number(vs[k]["y"], g + ".y", -kMaxCoordinate, kMaxCoordinate);
       q_values(vs[k]["q"], g + ".q", qn, qwhat);

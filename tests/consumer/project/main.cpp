@@ -22,6 +22,6 @@ int main() {
   const catena::verify::VerificationResult v = catena::verify::verify_report(rep, vo);
   std::printf("%s: L0_1 %.6f m at (2, 8, 2); %zu arcs, %zu end-points, area %.3f m^2; end-points certified %d\n",
               robot.name.c_str(), ik.q[2], rep.arcs.size(), rep.end_points.size(), rep.union_area,
-              v.by_kind.count("end_point") ? v.by_kind.at("end_point").first : 0);
+              v.by_kind.count(catena::verify::ItemKind::end_point) ? v.by_kind.at(catena::verify::ItemKind::end_point).first : 0);
   return 0;
 }

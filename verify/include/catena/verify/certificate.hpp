@@ -10,8 +10,9 @@
 //              same coordinate advance the same way in it (the vertices are in order);
 //   region     (per region) every polygon edge, holes included, lies within h + 2e-7 m of one
 //              certified piece of an arc the region lists (h: the piece's Hausdorff bound), the
-//              outer loop turns counter-clockwise, the holes clockwise, and the area is the
-//              polygon's minus its holes' (to 1e-9 relative);
+//              outer loop turns counter-clockwise, the holes clockwise, the loops are simple
+//              and apart with the holes inside the outer loop, and the area is the polygon's
+//              minus its holes' (to 1e-9 relative);
 //   regions    every border arc (6 cables: every arc but singular curves; n > 6: `outer` arcs)
 //              has a region's polygon along it; union_area lies between the largest region's
 //              area and the sum; a report without regions claims no area (union_area 0);

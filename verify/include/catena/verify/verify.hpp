@@ -53,6 +53,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <ostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,9 @@ struct VerifyOptions {
   double max_hausdorff = 0.0;  // > 0: pieces whose Hausdorff bound exceeds it are refused
   int max_bisections = 12;     // of a piece's parameter interval (8 left one sharply turning piece of COGIRO unproven)
   bool pieces = true;          // certify the arc pieces (tubes)
+  // The tracer's own pass: a piece of a certified report that states no Hausdorff bound yet
+  // (Vertex::hausdorff 0) is not refused for it; certify_by_verify then states the proven bound.
+  bool state_hausdorff = false;
   std::filesystem::path robot_file;  // empty: robots/<name>.json of the report's robot
   const Robot* robot = nullptr;      // or the robot itself (the tracer's case)
   std::function<void(const std::string& stage, const std::string& message)> progress;
@@ -93,8 +97,21 @@ struct VerifyOptions {
   std::function<bool()> cancelled;
 };
 
+// What an item of the result proves: one of the report's items (vertex ... border) or a claim of
+// the report as a whole (topology ... branches, verify/certificate.hpp).
+enum class ItemKind {
+  vertex, piece, end_point, crossing, singular_point, arc, border,
+  topology, region, regions, branches,
+};
+inline constexpr ItemKind kItemKinds[] = {
+    ItemKind::vertex, ItemKind::piece, ItemKind::end_point, ItemKind::crossing, ItemKind::singular_point, ItemKind::arc,
+    ItemKind::border, ItemKind::topology, ItemKind::region, ItemKind::regions, ItemKind::branches};
+// The JSON and message spelling: "vertex", "end_point", ...
+const char* to_string(ItemKind k);
+inline std::ostream& operator<<(std::ostream& os, ItemKind k) { return os << to_string(k); }
+
 struct ItemResult {
-  std::string kind;   // vertex | piece | end_point | crossing | singular_point | arc | border
+  ItemKind kind = ItemKind::vertex;
   int arc = -1;       // arc id (vertices, pieces, arcs), -1 otherwise
   int index = 0;      // vertex / piece index within the arc, or the item's id
   bool certified = false;
@@ -114,7 +131,7 @@ struct VerificationResult {
   std::string method;
   std::vector<ItemResult> items;
   int certified = 0, not_certified = 0;
-  std::map<std::string, std::pair<int, int>> by_kind;  // kind -> (certified, not certified)
+  std::map<ItemKind, std::pair<int, int>> by_kind;  // kind -> (certified, not certified)
   double hausdorff = 0.0;  // max over certified arcs
   bool all_certified() const { return not_certified == 0; }
 };

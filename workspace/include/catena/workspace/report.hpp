@@ -41,6 +41,10 @@ struct Vertex {
   std::vector<double> q;
   bool certified = false;
   double residual = 0.0;  // |f|_inf of the arc's system at (x, y, q)
+  // Certified reports: the Hausdorff distance between the segment to the next vertex and the true
+  // curve between the two is at most this [m], stated by the tracer from verify's bound and proven
+  // again by `catena verify`; 0: not stated (the last vertex, uncertified reports).
+  double hausdorff = 0.0;
 };
 
 struct Arc {
