@@ -23,11 +23,8 @@ include(cmake/CatenaOptions.cmake)
 include(cmake/CatenaDependencies.cmake)
 
 # One library target per folder; each folder exposes include/catena/<folder>/.
-add_subdirectory(interval)
-foreach(dir robots solvers workspace verify)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+foreach(dir interval robots solvers workspace verify)
+  add_subdirectory(${dir})
 endforeach()
 if(CATENA_BUILD_APPS)
   add_subdirectory(apps)

@@ -19,14 +19,11 @@
 #include <vector>
 
 #include "catena/interval/interval.hpp"
+#include "catena/robots/hessian_bound.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/box.hpp"
 #include "catena/solvers/kantorovich.hpp"
-#if __has_include("catena/robots/hessian_bound.hpp")
-#include "catena/robots/hessian_bound.hpp"
-#define CATENA_MOVE_HESSIAN_BOUND 1
-#endif
 
 namespace catena::workspace::detail {
 
@@ -83,7 +80,6 @@ struct MoveSystem {
     for (int j = 0; j < a; ++j) f[2 * n + 6 + j] = model->limit_residual(limits[j], q.data());
   }
 
-#ifdef CATENA_MOVE_HESSIAN_BOUND
   // out_r >= sum_jk d_j d_k |d2 f_r / dx_j dx_k| over X: the per-cable bounds with weight 0 on
   // the fixed unknowns (constants) and on the pose coordinates that are not free.
   void hessian_row_bounds(const std::array<Interval, N>& X, const std::array<double, N>& d,
@@ -113,7 +109,6 @@ struct MoveSystem {
                                              {w[3 * c], w[3 * c + 1], w[3 * c + 2]});
     }
   }
-#endif
 };
 
 // A square system with its rows multiplied by powers of two e_r: the same zeros (and Newton
