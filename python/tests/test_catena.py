@@ -57,6 +57,10 @@ def test_report_arrays_are_the_json_numbers(traced):
         assert np.array_equal(arc.q[-1], ja["vertices"][-1]["q"])
         assert arc.certified.dtype == np.bool_
         assert list(arc.certified) == [p["certified"] for p in ja["vertices"]]
+        # A certified report states every piece's Hausdorff bound, on its first vertex.
+        assert arc.hausdorff.shape == (len(ja["vertices"]) - 1,)
+        assert list(arc.hausdorff) == [p["hausdorff"] for p in ja["vertices"][:-1]]
+        assert (arc.hausdorff > 0).all() and "hausdorff" not in ja["vertices"][-1]
         assert arc.leading == [(c["kind"], c["cable"]) for c in ja["constraints"]]
     assert len(rep.regions) == len(doc["regions"]) > 0
     for reg, jr in zip(rep.regions, doc["regions"]):

@@ -292,7 +292,7 @@ TEST(VerifyWhole, RegionLoopsMustBeSimple) {
     r.regions[0].holes = {hole};
     r.regions[0].area = 0.0;
     r.union_area = 0.0;
-    expect_refused(whole(r), "region: region 0: ");
+    expect_refused(whole(r), " of hole 0 cross or touch");
   }
 }
 

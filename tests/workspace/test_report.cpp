@@ -30,6 +30,7 @@ Report sample() {
   v.certified = true;
   v.residual = 1e-15;
   a.vertices = {v, v};
+  a.vertices[0].hausdorff = 0.0125;
   r.arcs.push_back(a);
   EndPoint e;
   e.leading = {{"tension", 4}, {"length", 5}};
@@ -55,6 +56,8 @@ TEST(Report, RoundTrip) {
   EXPECT_EQ(s.arcs[0].cables(), std::vector<int>{4});
   EXPECT_TRUE(s.arcs[0].vertices[0].certified);
   EXPECT_EQ(s.arcs[0].vertices[0].x, 1.5);
+  EXPECT_EQ(s.arcs[0].vertices[0].hausdorff, 0.0125);
+  EXPECT_EQ(s.arcs[0].vertices[1].hausdorff, 0.0);
   EXPECT_EQ(s.end_points[0].leading[1].kind, "length");
 }
 
@@ -116,6 +119,9 @@ TEST(Report, StrictSchemaNamesTheField) {
   refused([](auto& j) { j["regions"][0]["polygon"][1] = {1, 2, 3}; }, "field 'regions[0].polygon[1]': 3 numbers, expected 2");
   refused([](auto& j) { j["arcs"][0]["vertices"][0]["x"] = 1e9; }, "field 'arcs[0].vertices[0].x': must lie in");
   refused([](auto& j) { j["counts"]["arcs"] = 1.5; }, "field 'counts.arcs': must be an integer");
+  refused([](auto& j) { j["arcs"][0]["vertices"][0]["hausdorff"] = -1e-3; }, "field 'arcs[0].vertices[0].hausdorff': must lie in");
+  refused([](auto& j) { j["arcs"][0]["vertices"][1]["hausdorff"] = 1e-3; },
+          "field 'arcs[0].vertices[1].hausdorff': the last vertex starts no piece");
   // And the JSON itself: nesting and repeated keys.
   std::string deep = good;
   deep.insert(deep.rfind('}'), ", \"x\": " + std::string(100, '[') + std::string(100, ']'));

@@ -24,8 +24,6 @@ void check_options(const VerifyOptions& o) {
     throw InputError("--max-bisections must be in 0..20 (got " + std::to_string(o.max_bisections) + ")");
 }
 
-// A report is called certified only when verify/, which trusts nothing the tracer proved,
-// accepts every item of it and the report as a whole (verify/certificate.hpp); otherwise it goes out marked uncertified, with the count refused.
 // The bound a report states for a piece: its proven bound h rounded up to two significant digits
 // (at least 1e-9 m).
 double stated_hausdorff(double h) {
@@ -39,6 +37,9 @@ double stated_hausdorff(double h) {
   return value(m);
 }
 
+// A report is called certified only when verify/, which trusts nothing the tracer proved,
+// accepts every item of it and the report as a whole (verify/certificate.hpp); otherwise it goes
+// out marked uncertified, with the count refused.
 void certify_by_verify(Report& rep, const Robot& robot, const VerifyOptions& options) {
   VerifyOptions vo = options;
   vo.robot = &robot;

@@ -102,6 +102,13 @@ int orientation(const P& a, const P& b, const P& c) {
   return o.lo() > 0.0 ? 1 : o.hi() < 0.0 ? -1 : 0;
 }
 
+// The sign of (b - a) . (d - c), +1, -1, or 0 when the interval enclosure holds 0.
+int dot_sign(const P& a, const P& b, const P& c, const P& d) {
+  const Interval o = (Interval(b[0]) - Interval(a[0])) * (Interval(d[0]) - Interval(c[0])) +
+                     (Interval(b[1]) - Interval(a[1])) * (Interval(d[1]) - Interval(c[1]));
+  return o.lo() > 0.0 ? 1 : o.hi() < 0.0 ? -1 : 0;
+}
+
 // Segments [p, q] and [r, s] are proven disjoint: one of them lies strictly on one side of the
 // other's line, or their boxes are apart.
 bool apart(const P& p, const P& q, const P& r, const P& s) {
@@ -139,10 +146,8 @@ std::string simple_loops(const std::vector<const std::vector<P>*>& loops) {
       const P& a = poly[(k + n - 1) % n];
       const P& b = poly[k];
       const P& c = poly[(k + 1) % n];
-      const Interval dot = (Interval(b[0]) - Interval(a[0])) * (Interval(c[0]) - Interval(b[0])) +
-                           (Interval(b[1]) - Interval(a[1])) * (Interval(c[1]) - Interval(b[1]));
       if (a == b || b == c) return "vertex " + std::to_string(k) + (l == 0 ? "" : " of hole " + std::to_string(l - 1)) + " is repeated";
-      if (orientation(a, b, c) == 0 && !(dot.lo() > 0.0))
+      if (orientation(a, b, c) == 0 && dot_sign(a, b, b, c) != 1)
         return "its loop turns back on itself at " + point_text(b);
     }
   }
@@ -179,10 +184,7 @@ std::string simple_loops(const std::vector<const std::vector<P>*>& loops) {
           const P& fo = *shared == f.a ? f.b : f.a;
           // The two edges leave the common point in directions that are not the same.
           if (orientation(*shared, eo, fo) != 0) continue;
-          const Interval dot = (Interval(eo[0]) - Interval((*shared)[0])) * (Interval(fo[0]) - Interval((*shared)[0])) +
-                               (Interval(eo[1]) - Interval((*shared)[1])) * (Interval(fo[1]) - Interval((*shared)[1]));
-          if (dot.hi() < 0.0) continue;  // collinear, leaving in opposite directions
-
+          if (dot_sign(*shared, eo, *shared, fo) == -1) continue;  // collinear, leaving in opposite directions
         }
         return name(e) + " and " + name(f) + " cross or touch near " + point_text(e.a);
       }
@@ -204,7 +206,6 @@ std::optional<bool> inside(const P& p, const std::vector<P>& poly) {
   }
   return in;
 }
-
 
 }  // namespace
 

@@ -103,9 +103,6 @@ enum class ItemKind {
   vertex, piece, end_point, crossing, singular_point, arc, border,
   topology, region, regions, branches,
 };
-inline constexpr ItemKind kItemKinds[] = {
-    ItemKind::vertex, ItemKind::piece, ItemKind::end_point, ItemKind::crossing, ItemKind::singular_point, ItemKind::arc,
-    ItemKind::border, ItemKind::topology, ItemKind::region, ItemKind::regions, ItemKind::branches};
 // The JSON and message spelling: "vertex", "end_point", ...
 const char* to_string(ItemKind k);
 inline std::ostream& operator<<(std::ostream& os, ItemKind k) { return os << to_string(k); }
