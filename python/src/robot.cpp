@@ -4,6 +4,7 @@
 
 #include "catena/robots/request.hpp"
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_json.hpp"
 #include "common.hpp"
 
 namespace catena::python {

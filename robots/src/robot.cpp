@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "catena/robots/json_input.hpp"
+#include "catena/robots/robot_json.hpp"
 #include "catena/robots/robot_checks.hpp"
 
 namespace catena {
@@ -214,7 +215,10 @@ Robot robot_from_json(const json& doc, const std::filesystem::path& file) {
   if (sl.contains("h_min")) r.slice.h_min = rd.length(sl["h_min"], "slice.h_min", unit);
 
   if (!doc["sources"].is_object()) rd.fail("sources", "must be an object");
-  r.sources = doc["sources"];
+  for (const auto& [key, text] : doc["sources"].items()) {
+    if (!text.is_string()) rd.fail("sources." + key, "must be a string");
+    r.sources[key] = text.get<std::string>();
+  }
 
   // The default pose is one the robot can hold, T one it can work with.
   int which = -1;

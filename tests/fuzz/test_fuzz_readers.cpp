@@ -17,6 +17,7 @@
 
 #include "catena/robots/json_input.hpp"
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_json.hpp"
 #include "catena/robots/robot_checks.hpp"
 #include "catena/workspace/report.hpp"
 

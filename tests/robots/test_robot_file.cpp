@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "catena/robots/robot.hpp"
+#include "catena/robots/robot_json.hpp"
 
 namespace {
 
@@ -40,7 +41,7 @@ TEST(RobotFile, ShippedFilesLoadInSiUnits) {
   EXPECT_DOUBLE_EQ(k.b[3].x(), 0.4960);    // calibrated: cables 4 and 5 the other way round
   EXPECT_DOUBLE_EQ(k.b[4].x(), -0.5032);
   EXPECT_DOUBLE_EQ(c.tension_limit, 470.0);
-  EXPECT_NE(c.sources["cable"].get<std::string>().find("assumed"), std::string::npos);
+  EXPECT_NE(c.sources.at("cable").find("assumed"), std::string::npos);
 }
 
 // The message of loading a tampered copy of the MARIONET-CRANE file.
@@ -87,6 +88,7 @@ TEST(RobotFile, RejectsUnknownFields) {
   expect_rejects([](json& d) { d["colour"] = "red"; }, {"'colour'", "unknown field"});
   expect_rejects([](json& d) { d["slice"]["zz"] = 1; }, {"'slice.zz'", "unknown field"});
   expect_rejects([](json& d) { d["cable"]["Young"] = 1; }, {"'cable.Young'", "unknown field"});
+  expect_rejects([](json& d) { d["sources"]["A"] = {{"page", 3}}; }, {"sources.A", "must be a string"});
 }
 
 TEST(RobotFile, RejectsNonFiniteAndNonNumbers) {

@@ -26,7 +26,7 @@ struct InputFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Robot files and reports nest at most 6 levels; free-form `sources` may nest more.
+// Robot files and reports nest at most 6 levels.
 inline constexpr int kMaxJsonDepth = 64;
 
 std::string read_input_file(const std::filesystem::path& path, std::size_t max_bytes);

@@ -2,7 +2,8 @@
 //
 //   struct Robot      name, source file, attachment points A_i (winch outputs) and b_i (platform
 //                     frame), per-cable data, platform mass and centre of mass, g, the default
-//                     tension limit T, the default slice, and the file's raw `sources` object.
+//                     tension limit T, the default slice, and the file's `sources` (where each
+//                     number comes from).
 //   struct Cable      ideal flag, E [Pa], A0 [m^2], mu [kg/m]; EA0() and w(g) = mu g.
 //   struct Slice      z, orientation (roll, pitch, yaw) [rad], start (x, y), L_max, h_min.
 //   load_robot(path)  reads and validates a robot file (docs/robot-file.md); throws
@@ -12,7 +13,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -53,17 +54,16 @@ struct Robot {
   double g = 9.81;                       // [m/s^2]
   double tension_limit = 0.0;            // default T [N]
   Slice slice;
-  nlohmann::json sources;                // where each number comes from (free-form)
+  std::map<std::string, std::string> sources;  // where each number comes from (free-form text)
 
   int n() const { return int(A.size()); }
   double EA0(int i) const { return cables[i].EA0(); }
   double w(int i) const { return cables[i].w(g); }
 };
 
-// Reads a robot file; every field is validated (docs/robot-file.md).
+// Reads a robot file; every field is validated (docs/robot-file.md). robot_json.hpp reads one
+// from a parsed document.
 Robot load_robot(const std::filesystem::path& file);
-// The same from a parsed document; `file` only names it in error messages.
-Robot robot_from_json(const nlohmann::json& doc, const std::filesystem::path& file);
 
 // R = Rz(yaw) Ry(pitch) Rx(roll): the platform frame's axes in the world frame.
 Eigen::Matrix3d rotation_rpy(const Eigen::Vector3d& rpy);
