@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "catena/verify/compare.hpp"
+#include "catena/verify/json.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"

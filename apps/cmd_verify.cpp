@@ -7,6 +7,7 @@
 #include "catena/robots/json_input.hpp"
 #include "catena/verify/certificate.hpp"
 #include "catena/verify/certify.hpp"
+#include "catena/verify/json.hpp"
 #include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"

@@ -1,6 +1,7 @@
 # The workspace tracer (paper section III): extremal poses, continuation, completion, crossings,
 # singular curves, regions, and the report they produce.
 add_library(catena_workspace STATIC
+  src/names.cpp
   src/report.cpp
   src/report_schema.cpp
   src/geometry.cpp

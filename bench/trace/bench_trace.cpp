@@ -66,7 +66,7 @@ int main() {
     const long v = run.rep.counts["vertices"];
     long vs = 0;
     for (const auto& a : run.rep.arcs)
-      if (a.kind == "singular") vs += long(a.vertices.size());
+      if (a.kind == catena::workspace::ConstraintKind::singular) vs += long(a.vertices.size());
     std::printf("%9ld%10ld%12.3f%11ld%8.3f%7.2f\n", v, vs, 1e3 * run.rep.timings["total"] / double(v),
                 run.rep.counts["kantorovich_tests"], run.rep.union_area, run.rep.timings["total"] / t0);
   }

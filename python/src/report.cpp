@@ -19,7 +19,7 @@ namespace {
 
 std::vector<std::pair<std::string, int>> leading(const std::vector<Leading>& l) {
   std::vector<std::pair<std::string, int>> out;
-  for (const auto& c : l) out.emplace_back(c.kind, c.cable);
+  for (const auto& c : l) out.emplace_back(to_string(c.kind), c.cable);
   return out;
 }
 
@@ -54,7 +54,7 @@ void bind_report(nb::module_& m) {
                   "then on a singular curve the kernel vector; for stationary pieces (n > 6) mu and lambda).")
       .def_ro("id", &Arc::id)
       .def_ro("branch", &Arc::branch, "index of the start pose's IK solution it descends from")
-      .def_ro("kind", &Arc::kind, "tension | length | altitude | slack | singular")
+      .def_prop_ro("kind", [](const Arc& a) { return to_string(a.kind); }, "tension | length | altitude | slack | singular")
       .def_prop_ro("leading", [](const Arc& a) { return leading(a.leading); },
                    "[(kind, cable)]: the constraints at their bound (cables 1..n; 0 for singular)")
       .def_prop_ro("vertices", [](const Arc& a) {
@@ -84,14 +84,14 @@ void bind_report(nb::module_& m) {
       }, "(k - 1,): certified reports: the stated bound on the distance between each segment and the true "
          "curve [m] (0 when not stated)", nb::rv_policy::automatic)
       .def_ro("start", &Arc::start, "how it started (extremal x+, end-point N, split of arc N, ...)")
-      .def_prop_ro("stop", [](const Arc& a) { return std::make_pair(a.stop_forward, a.stop_backward); },
+      .def_prop_ro("stop", [](const Arc& a) { return std::make_pair(to_string(a.stop_forward), to_string(a.stop_backward)); },
                    "(forward, backward): why the continuation ended each way")
       .def_ro("closed", &Arc::closed)
       .def_ro("end_points", &Arc::end_points, "ids of the end-points at its ends")
-      .def_ro("border", &Arc::border, "n > 6: outer | interior | mixed | outside | none; '' for 6 cables")
+      .def_prop_ro("border", [](const Arc& a) { return to_string(a.border); }, "n > 6: outer | interior | mixed | outside | none; '' for 6 cables")
       .def("__repr__", [](const Arc& a) {
         std::string l;
-        for (const auto& c : a.leading) l += " " + c.kind + " " + std::to_string(c.cable);
+        for (const auto& c : a.leading) l += " " + to_string(c.kind) + " " + std::to_string(c.cable);
         return "<catena.Arc " + std::to_string(a.id) + ":" + l + ", branch " + std::to_string(a.branch) + ", " +
                std::to_string(a.vertices.size()) + " vertices>";
       });
@@ -153,8 +153,8 @@ void bind_report(nb::module_& m) {
         d["start"] = nb::make_tuple(s.start_x, s.start_y);
         d["L_max"] = s.L_max > 0.0 ? nb::cast(s.L_max) : nb::none();
         d["h"] = s.has_h ? nb::cast(s.h) : nb::none();
-        d["model"] = s.model;
-        d["tension"] = s.tension;
+        d["model"] = to_string(s.model);
+        d["tension"] = to_string(s.tension);
         d["certified"] = s.certified;
         d["step"] = s.step;
         return d;

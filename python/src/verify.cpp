@@ -9,6 +9,7 @@
 #include "catena/verify/certificate.hpp"
 #include "catena/verify/certify.hpp"
 #include "catena/verify/compare.hpp"
+#include "catena/verify/json.hpp"
 #include "catena/verify/verify.hpp"
 #include "common.hpp"
 

@@ -15,6 +15,7 @@
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/compare.hpp"
 #include "catena/verify/families.hpp"
+#include "catena/verify/json.hpp"
 #include "catena/verify/verify.hpp"
 #include "catena/workspace/report.hpp"
 
@@ -23,6 +24,10 @@ namespace {
 using namespace catena;
 using namespace catena::verify;
 using workspace::Report;
+using workspace::BorderRole;
+using workspace::CableModel;
+using workspace::ConstraintKind;
+using workspace::StopKind;
 
 Report fixture() {
   std::ifstream in(std::string(CATENA_SOURCE_DIR) + "/tests/verify/data/mc_z2_subset.json");
@@ -281,14 +286,14 @@ std::vector<std::size_t> fold_ends(const Report& r) {
   std::vector<std::size_t> out;
   for (std::size_t e = 0; e < r.end_points.size(); ++e)
     for (const auto& l : r.end_points[e].leading)
-      if (l.kind == "singular") out.push_back(e);
+      if (l.kind == ConstraintKind::singular) out.push_back(e);
   return out;
 }
 
 TEST(Verify, FoldEndsAndTheirSingularCurveVerify) {
   const Report r = fold_fixture();
   ASSERT_EQ(r.arcs.size(), 1u);
-  ASSERT_EQ(r.arcs[0].kind, "singular");
+  ASSERT_EQ(r.arcs[0].kind, ConstraintKind::singular);
   ASSERT_EQ(fold_ends(r).size(), 2u);
   const VerificationResult v = run(r);
   for (const auto& it : v.items) EXPECT_TRUE(it.certified) << it.kind << " " << it.arc << " " << it.index << ": " << it.reason;
@@ -302,7 +307,7 @@ TEST(Verify, FoldEndsAndTheirSingularCurveVerify) {
     const auto& E = r.end_points[e];
     int j = -1;
     for (const auto& l : E.leading)
-      if (l.kind == "tension") j = l.cable - 1;
+      if (l.kind == ConstraintKind::tension) j = l.cable - 1;
     ASSERT_GE(j, 0);
     const double H = E.q[3 * j] * E.q[3 * j] + E.q[3 * j + 1] * E.q[3 * j + 1];
     EXPECT_NEAR(H / (r.slice.T * r.slice.T), 1.0, 1e-12);
@@ -374,7 +379,7 @@ TEST(Verify, TamperedFoldEndsAreRefused) {
   {
     Report r = base;
     for (auto& l : r.end_points[e0].leading)
-      if (l.kind == "tension") l.cable = l.cable % 6 + 1;
+      if (l.kind == ConstraintKind::tension) l.cable = l.cable % 6 + 1;
     const VerificationResult v = run(r);
     const auto s = refused(v);
     EXPECT_TRUE(s.count("end_point -1 " + std::to_string(r.end_points[e0].id)));

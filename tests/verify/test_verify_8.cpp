@@ -22,6 +22,10 @@ namespace {
 using namespace catena;
 using namespace catena::verify;
 using workspace::Report;
+using workspace::BorderRole;
+using workspace::CableModel;
+using workspace::ConstraintKind;
+using workspace::StopKind;
 
 constexpr double kT = 470.0, kZ = 2.0;
 
@@ -72,11 +76,11 @@ Report arc_report(const CdprModel& m, const Robot& robot) {
   for (const auto& A : m.A) r.anchors.push_back({A.x(), A.y(), A.z()});
   workspace::Arc a;
   a.id = 0;
-  a.kind = "tension";
-  a.border = "outer";
+  a.kind = ConstraintKind::tension;
+  a.border = BorderRole::outer;
   const BorderPoint first = border_on(m, 0.0);
   EXPECT_EQ(first.leading.size(), 3u);
-  for (int c : first.leading) a.leading.push_back({"tension", c + 1});
+  for (int c : first.leading) a.leading.push_back({ConstraintKind::tension, c + 1});
   for (double y : {0.0, 0.01, 0.02}) {
     const BorderPoint b = border_on(m, y, first.leading);
     EXPECT_FALSE(b.q.empty()) << "no border point at y = " << y;
@@ -211,8 +215,8 @@ TEST(Verify8, TubesWhoseEnclosuresOverhangEachOtherAreLinked) {
   for (const auto& A : m.A) r.anchors.push_back({A.x(), A.y(), A.z()});
   workspace::Arc a;
   a.id = 49;
-  a.kind = "tension";
-  for (int c : {1, 2, 3}) a.leading.push_back({"tension", c});
+  a.kind = ConstraintKind::tension;
+  for (int c : {1, 2, 3}) a.leading.push_back({ConstraintKind::tension, c});
   a.vertices.push_back({-5.716481563960411, 0.14271652157526526,
                         {393.7705049221498, -256.6023956500702, 6.303492144619236, 431.87386219488866,
                          -185.43183964160616, 6.209595297170876, 396.8754995568174, -251.77338590789665,
@@ -266,8 +270,8 @@ TEST(Verify8, AVertexWithANumberNearZeroIsCertified) {
   for (const auto& A : m.A) r.anchors.push_back({A.x(), A.y(), A.z()});
   workspace::Arc a;
   a.id = 25;
-  a.kind = "tension";
-  for (int c : {1, 2, 7}) a.leading.push_back({"tension", c});
+  a.kind = ConstraintKind::tension;
+  for (int c : {1, 2, 7}) a.leading.push_back({ConstraintKind::tension, c});
   a.vertices.push_back({-3.7628220752858628, -2.6710549428261148,
                         {371.2197948132627, -288.2635321000545, 5.6200289982230425, 403.86167530425075,
                          -240.4074608252496, 4.80974683502541, 379.10290482336904, -148.7437969727329,

@@ -25,6 +25,10 @@ namespace {
 using namespace catena;
 using namespace catena::verify;
 using workspace::Report;
+using workspace::BorderRole;
+using workspace::CableModel;
+using workspace::ConstraintKind;
+using workspace::StopKind;
 
 Report load(const std::string& name) {
   std::ifstream in(std::string(CATENA_SOURCE_DIR) + "/tests/verify/data/" + name);
@@ -58,7 +62,7 @@ workspace::EndPoint& end_point_of(Report& r, int id) {
   throw std::runtime_error("no end-point");
 }
 
-int count(const std::vector<workspace::Leading>& l, const std::string& kind) {
+int count(const std::vector<workspace::Leading>& l, ConstraintKind kind) {
   int c = 0;
   for (const auto& x : l) c += x.kind == kind;
   return c;
@@ -66,13 +70,13 @@ int count(const std::vector<workspace::Leading>& l, const std::string& kind) {
 
 TEST(VerifyIdeal, SixCableReportWithSlackArcsAndEndPointsIsCertified) {
   Report r = load("mc_ideal_subset.json");
-  ASSERT_EQ(r.slice.model, "ideal");
+  ASSERT_EQ(r.slice.model, CableModel::ideal);
   // What the fixture exercises: slack as an arc's leading constraint and in end-points, with a
   // tension and with another slack.
   ASSERT_EQ(arc_of(r, 2).leading.size(), 1u);
-  ASSERT_EQ(arc_of(r, 2).leading[0].kind, "slack");
-  ASSERT_EQ(count(end_point_of(r, 3).leading, "slack"), 2);
-  ASSERT_EQ(count(end_point_of(r, 0).leading, "slack"), 1);
+  ASSERT_EQ(arc_of(r, 2).leading[0].kind, ConstraintKind::slack);
+  ASSERT_EQ(count(end_point_of(r, 3).leading, ConstraintKind::slack), 2);
+  ASSERT_EQ(count(end_point_of(r, 0).leading, ConstraintKind::slack), 1);
   for (int prec : {53, 113}) {
     VerifyOptions o;
     o.precision = prec;
@@ -86,8 +90,8 @@ TEST(VerifyIdeal, SixCableReportWithSlackArcsAndEndPointsIsCertified) {
 
 TEST(VerifyIdeal, EightCableReportWithSlackLeadingConstraintsIsCertified) {
   Report r = load("cogiro_ideal_subset.json");
-  ASSERT_EQ(count(arc_of(r, 4).leading, "slack"), 1);
-  ASSERT_EQ(count(arc_of(r, 28).leading, "slack"), 2);
+  ASSERT_EQ(count(arc_of(r, 4).leading, ConstraintKind::slack), 1);
+  ASSERT_EQ(count(arc_of(r, 28).leading, ConstraintKind::slack), 2);
   const VerificationResult v = verify_report(r);
   int arcs = 0;
   for (const auto& it : v.items) {
@@ -103,7 +107,7 @@ TEST(VerifyIdeal, SlackSwappedForTensionIsRefused) {
   const Report base = load("mc_ideal_subset.json");
   {
     Report r = base;
-    arc_of(r, 2).leading[0].kind = "tension";  // H_6 = T^2 instead of (1 N)^2
+    arc_of(r, 2).leading[0].kind = ConstraintKind::tension;  // H_6 = T^2 instead of (1 N)^2
     const VerificationResult v = verify_report(r);
     for (std::size_t k = 0; k < arc_of(r, 2).vertices.size(); ++k)
       EXPECT_FALSE(find(v, "vertex", 2, int(k)).certified) << k;
@@ -113,7 +117,7 @@ TEST(VerifyIdeal, SlackSwappedForTensionIsRefused) {
   {
     Report r = base;
     for (auto& l : end_point_of(r, 3).leading)
-      if (l.cable == 5) l.kind = "tension";
+      if (l.cable == 5) l.kind = ConstraintKind::tension;
     const VerificationResult v = verify_report(r);
     // The end-point, and the end vertex of arc 3 that is that end-point (with its piece and arc).
     EXPECT_EQ(refused(v), (std::set<std::string>{"end_point -1 3", "vertex 3 7", "piece 3 6", "arc 3 3"}));
@@ -121,8 +125,8 @@ TEST(VerifyIdeal, SlackSwappedForTensionIsRefused) {
   {
     Report r = load("cogiro_ideal_subset.json");
     for (auto& l : arc_of(r, 28).leading)
-      if (l.kind == "slack") {
-        l.kind = "tension";
+      if (l.kind == ConstraintKind::slack) {
+        l.kind = ConstraintKind::tension;
         break;
       }
     const VerificationResult v = verify_report(r);
@@ -157,7 +161,7 @@ TEST(VerifyIdeal, TheSlackBoundIsASideCondition) {
 
 TEST(VerifyIdeal, SlackIsNoConstraintOfASaggingSlice) {
   Report r = load("mc_ideal_subset.json");
-  r.slice.model = "sagging";
+  r.slice.model = CableModel::sagging;
   const VerificationResult v = verify_report(r);
   const ItemResult& it = find(v, "vertex", 2, 0);
   EXPECT_FALSE(it.certified);

@@ -30,6 +30,10 @@ namespace {
 using namespace catena;
 using namespace catena::verify;
 using workspace::Report;
+using workspace::BorderRole;
+using workspace::CableModel;
+using workspace::ConstraintKind;
+using workspace::StopKind;
 
 const Robot& calibrated() {
   static const Robot r = load_robot(std::string(CATENA_SOURCE_DIR) + "/robots/cogiro-calibrated.json");
@@ -72,9 +76,9 @@ const Piece& piece() {
     for (const auto& A : m.A) r.anchors.push_back({A.x(), A.y(), A.z()});
     workspace::Arc a;
     a.id = 0;
-    a.kind = "tension";
-    a.border = "outer";
-    for (int c : tm.active) a.leading.push_back({"tension", c + 1});
+    a.kind = ConstraintKind::tension;
+    a.border = BorderRole::outer;
+    for (int c : tm.active) a.leading.push_back({ConstraintKind::tension, c + 1});
     std::array<double, F::N> u = kkt_start(fam, tm.q.data(), -4.51, 2.27);
     for (double y : {2.27, 2.275, 2.28}) {
       KktFixed<8, 2> sys{fam, 1, y};

@@ -1,6 +1,8 @@
 // The report's JSON round-trips, and tampered or malformed reports are rejected.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "catena/workspace/report.hpp"
 
 using namespace catena::workspace;
@@ -18,11 +20,11 @@ Report sample() {
   r.anchors.assign(6, {1, 2, 3});
   Arc a;
   a.id = 0;
-  a.kind = "tension";
-  a.leading = {{"tension", 4}};
+  a.kind = ConstraintKind::tension;
+  a.leading = {{ConstraintKind::tension, 4}};
   a.start = "extremal x+";
-  a.stop_forward = "end-point";
-  a.stop_backward = "closed";
+  a.stop_forward = {StopKind::end_point};
+  a.stop_backward = {StopKind::closed};
   Vertex v;
   v.x = 1.5;
   v.y = -2.25;
@@ -33,7 +35,7 @@ Report sample() {
   a.vertices[0].hausdorff = 0.0125;
   r.arcs.push_back(a);
   EndPoint e;
-  e.leading = {{"tension", 4}, {"length", 5}};
+  e.leading = {{ConstraintKind::tension, 4}, {ConstraintKind::length, 5}};
   e.q.assign(18, 1.0);
   r.end_points.push_back(e);
   Region g;
@@ -58,7 +60,7 @@ TEST(Report, RoundTrip) {
   EXPECT_EQ(s.arcs[0].vertices[0].x, 1.5);
   EXPECT_EQ(s.arcs[0].vertices[0].hausdorff, 0.0125);
   EXPECT_EQ(s.arcs[0].vertices[1].hausdorff, 0.0);
-  EXPECT_EQ(s.end_points[0].leading[1].kind, "length");
+  EXPECT_EQ(s.end_points[0].leading[1].kind, ConstraintKind::length);
 }
 
 TEST(Report, RejectsTampering) {
@@ -122,6 +124,10 @@ TEST(Report, StrictSchemaNamesTheField) {
   refused([](auto& j) { j["arcs"][0]["vertices"][0]["hausdorff"] = -1e-3; }, "field 'arcs[0].vertices[0].hausdorff': must lie in");
   refused([](auto& j) { j["arcs"][0]["vertices"][1]["hausdorff"] = 1e-3; },
           "field 'arcs[0].vertices[1].hausdorff': the last vertex starts no piece");
+  refused([](auto& j) { j["arcs"][0]["stop"][0] = "stuck"; }, "field 'arcs[0].stop[0]': 'stuck' is not one of end-point,");
+  refused([](auto& j) { j["arcs"][0]["stop"][1] = "cable 7 at T"; }, "field 'arcs[0].stop[1]': 'cable 7 at T' is not one of");
+  refused([](auto& j) { j["arcs"][0]["border"] = "inner"; }, "field 'arcs[0].border': 'inner' is not one of none, outer,");
+  refused([](auto& j) { j["slice"]["model"] = "elastic"; }, "field 'slice.model': 'elastic' is not one of sagging, ideal");
   // And the JSON itself: nesting and repeated keys.
   std::string deep = good;
   deep.insert(deep.rfind('}'), ", \"x\": " + std::string(100, '[') + std::string(100, ']'));
@@ -134,4 +140,40 @@ TEST(Report, StrictSchemaNamesTheField) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("JSON key 'robot' given twice"), std::string::npos) << e.what();
   }
+}
+
+// Each closed set of names: every value goes to its word and back; a word outside the set is none.
+template <class E>
+void round_trips() {
+  for (const auto& [e, w] : Names<E>::words) {
+    EXPECT_EQ(to_string(e), w);
+    EXPECT_EQ(parse_name<E>(w), e) << w;
+  }
+  EXPECT_FALSE(parse_name<E>("")) << word_list<E>();
+  EXPECT_FALSE(parse_name<E>(std::string(Names<E>::words[0].second) + " ")) << word_list<E>();
+}
+
+TEST(ReportNames, EveryWordRoundTrips) {
+  round_trips<CableModel>();
+  round_trips<TensionForm>();
+  round_trips<ConstraintKind>();
+  round_trips<StopKind>();
+  round_trips<BorderRole>();
+  round_trips<Direction>();
+  round_trips<ProbeStop>();
+  EXPECT_EQ(to_string(BorderRole::unclassified), "");
+  EXPECT_FALSE(parse_name<BorderRole>(""));
+}
+
+TEST(ReportNames, StopsOfStationaryPiecesNameTheirCableAndArc) {
+  const Stop plain{StopKind::cable_at_T, 3}, split{StopKind::cable_at_T, 3, 12}, untraced{StopKind::cable_at_T, 8, -1, true};
+  EXPECT_EQ(to_string(plain), "cable 3 at T");
+  EXPECT_EQ(to_string(split), "cable 3 at T, split of arc 12");
+  EXPECT_EQ(to_string(untraced), "cable 8 at T, untraced arc");
+  for (const Stop& s : {plain, split, untraced, Stop{StopKind::end_point}, Stop{StopKind::multiplier}})
+    EXPECT_EQ(parse_name<Stop>(to_string(s)), s) << to_string(s);
+  for (const char* bad : {"cable 0 at T", "cable 03 at T", "cable at T", "cable 3 at T,", "cable 3 at T, split of arc",
+                          "cable 3 at T, split of arc x", "cable 3 at T, untraced", "cable -1 at T", "cable 3 at L",
+                          "cable 1234567890 at T"})
+    EXPECT_FALSE(parse_name<Stop>(bad)) << bad;
 }

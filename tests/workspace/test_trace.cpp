@@ -105,7 +105,7 @@ TEST(Trace, MarionetCraneSlice) {
 
   // Every sagging vertex satisfies IK + its leading equation.
   for (const Arc& a : rep.arcs) {
-    if (a.kind != "tension") continue;
+    if (a.kind != ConstraintKind::tension) continue;
     for (const Vertex& v : a.vertices) {
       std::array<double, 19> z;
       std::copy(v.q.begin(), v.q.begin() + 18, z.begin());
@@ -124,10 +124,10 @@ TEST(Trace, MarionetCraneSlice) {
   // end-point joins two arcs.
   std::set<int> all;
   for (const Arc& a : rep.arcs) {
-    if (a.kind == "singular") continue;
+    if (a.kind == ConstraintKind::singular) continue;
     all.insert(a.leading[0].cable);
-    EXPECT_EQ(a.stop_forward, "end-point") << "arc " << a.id;
-    EXPECT_EQ(a.stop_backward, "end-point") << "arc " << a.id;
+    EXPECT_EQ(a.stop_forward.kind, StopKind::end_point) << "arc " << a.id;
+    EXPECT_EQ(a.stop_backward.kind, StopKind::end_point) << "arc " << a.id;
   }
   for (const EndPoint& e : rep.end_points) EXPECT_EQ(e.arcs.size(), 2u) << "end-point " << e.id;
   // Values of this implementation, committed with the test (see docs/report.md).
@@ -214,7 +214,7 @@ TEST(Trace, RegionsBoundedBySingularCurve520N) {
 
   std::vector<const Arc*> folds;
   for (const Arc& a : rep.arcs)
-    if (a.kind == "singular") folds.push_back(&a);
+    if (a.kind == ConstraintKind::singular) folds.push_back(&a);
   ASSERT_EQ(folds.size(), 1u) << "one singular curve inside the 520 N workspace";
   const Arc& F = *folds[0];
   ASSERT_GE(F.vertices.size(), 10u);
@@ -247,10 +247,10 @@ TEST(Trace, RegionsBoundedBySingularCurve520N) {
   }
   int fold_ends = 0;
   for (const EndPoint& e : rep.end_points) {
-    if (e.leading.empty() || e.leading[0].kind != "singular") continue;
+    if (e.leading.empty() || e.leading[0].kind != ConstraintKind::singular) continue;
     ++fold_ends;
     ASSERT_EQ(e.leading.size(), 2u);
-    EXPECT_EQ(e.leading[1].kind, "tension");
+    EXPECT_EQ(e.leading[1].kind, ConstraintKind::tension);
     EXPECT_EQ(e.arcs, std::vector<int>{F.id});
     const bool front = e.x == F.vertices.front().x && e.y == F.vertices.front().y && e.q == F.vertices.front().q;
     const bool back = e.x == F.vertices.back().x && e.y == F.vertices.back().y && e.q == F.vertices.back().q;

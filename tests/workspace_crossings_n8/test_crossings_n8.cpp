@@ -119,8 +119,8 @@ Report crossings_only(const Report& rep) {
     Arc b = a;
     b.vertices.resize(2);
     b.end_points.clear();
-    b.stop_forward = b.stop_backward = "steps";
-    b.border.clear();
+    b.stop_forward = b.stop_backward = {StopKind::steps};
+    b.border = BorderRole::unclassified;
     r.arcs.push_back(b);
   }
   return r;
@@ -189,7 +189,7 @@ TEST(CrossingsN8, ResidualsOfBothSolutions) {
       const Arc& a = arc(l.rep, c.arcs[s]);
       std::vector<int> lead;
       for (const Leading& ld : a.leading) {
-        ASSERT_EQ(ld.kind, "tension");
+        ASSERT_EQ(ld.kind, ConstraintKind::tension);
         lead.push_back(ld.cable - 1);
       }
       for (int j = 0; j < n; ++j) {

@@ -76,9 +76,9 @@ const Report& certified_start() {
 }
 
 Limit limit_of(const Leading& l, double T) {
-  if (l.kind == "tension") return {LimitKind::tension_b, l.cable - 1, T};
-  if (l.kind == "slack") return {LimitKind::tension_b, l.cable - 1, 1.0};
-  throw std::runtime_error("unexpected leading kind " + l.kind);
+  if (l.kind == ConstraintKind::tension) return {LimitKind::tension_b, l.cable - 1, T};
+  if (l.kind == ConstraintKind::slack) return {LimitKind::tension_b, l.cable - 1, 1.0};
+  throw std::runtime_error("unexpected leading kind " + to_string(l.kind));
 }
 
 // |f|_inf of the arc system (IK + three leading constraints) at a vertex, x free.
@@ -192,8 +192,8 @@ TEST(RedundantTrace, BorderVerticesSatisfyTheirEquations) {
   for (const Arc& a : rep.arcs)
     for (std::size_t k = 0; k < a.vertices.size() && a.leading.size() == 3; ++k) {
       const Vertex& v = a.vertices[k];
-      const bool bound_end = (k + 1 == a.vertices.size() && a.stop_forward == "bound") ||
-                             (k == 0 && a.stop_backward == "bound");
+      const bool bound_end = (k + 1 == a.vertices.size() && a.stop_forward.kind == StopKind::bound) ||
+                             (k == 0 && a.stop_backward.kind == StopKind::bound);
       if (bound_end) continue;  // interpolated where another constraint met its bound
       EXPECT_LE(arc_residual(m, a, v, rep.slice.z, rep.slice.T), 1e-10) << "arc " << a.id << " vertex " << k;
       ++checked;
@@ -306,7 +306,7 @@ TEST(RedundantTrace, StationaryPiecesSatisfyTheirKktSystems) {
       }
       ++checked;
       // On the outer border the margin (Ipopt, from its own start) is T there.
-      if (a.border == "outer" && k % 7 == 3 && margins < 12) {
+      if (a.border == BorderRole::outer && k % 7 == 3 && margins < 12) {
         EXPECT_NEAR(margin(m, v.x, v.y, rep.slice.z), rep.slice.T, 1e-3 * rep.slice.T)
             << "piece " << a.id << " vertex " << k << " at (" << v.x << ", " << v.y << ")";
         ++margins;
@@ -546,7 +546,7 @@ bool event_proven(const CdprModel& m, const Arc& a, const Vertex& v, double z, d
                                : event_proven<2>(m, a, v, z, T, zero, extra_cable);
 }
 
-// The cable named in "... (cable c)" or "cable c at T ...", 0 when none.
+// The cable named in a piece's start, "... (cable c)" or "cable c at T ...", 0 when none.
 int cable_in(const std::string& s) {
   const std::size_t p = s.find("cable ");
   return p == std::string::npos ? 0 : std::atoi(s.c_str() + p + 6);
@@ -585,7 +585,7 @@ TEST(RedundantTrace, StationaryPieceEventsAreProvenOnTheirEventSystems) {
     }
     // The stop: a multiplier at 0 (the smallest) or a cable at T.
     const Vertex& last = a.vertices.back();
-    if (a.stop_forward == "multiplier") {
+    if (a.stop_forward.kind == StopKind::multiplier) {
       int j0 = 0;
       double l0 = 1.0;
       for (int j = 1; j < k; ++j) l0 -= last.q[24 + 22 + j - 1];
@@ -594,9 +594,9 @@ TEST(RedundantTrace, StationaryPieceEventsAreProvenOnTheirEventSystems) {
         if (std::fabs(last.q[24 + 22 + j - 1]) < best) best = std::fabs(last.q[24 + 22 + j - 1]), j0 = j;
       EXPECT_TRUE(event_proven(m, a, last, z, T, j0, 0)) << "piece " << a.id << " stops at a multiplier";
       ++proven;
-    } else if (a.stop_forward.rfind("cable ", 0) == 0) {
-      const int c = cable_in(a.stop_forward);
-      EXPECT_TRUE(event_proven(m, a, last, z, T, -1, c)) << "piece " << a.id << ": " << a.stop_forward;
+    } else if (a.stop_forward.kind == StopKind::cable_at_T) {
+      const int c = a.stop_forward.cable;
+      EXPECT_TRUE(event_proven(m, a, last, z, T, -1, c)) << "piece " << a.id << ": " << to_string(a.stop_forward);
       EXPECT_FALSE(event_proven(m, a, last, z, T, -1, other_cable(c))) << "piece " << a.id;
       ++proven;
       ++refused;

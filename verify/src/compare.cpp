@@ -1,4 +1,5 @@
 #include "catena/verify/compare.hpp"
+#include "catena/verify/json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,12 +44,13 @@ std::string key_of(const workspace::Arc& a) {
   std::string k = "branch " + std::to_string(a.branch);
   std::vector<workspace::Leading> leading = a.leading;
   std::sort(leading.begin(), leading.end(), [](const workspace::Leading& x, const workspace::Leading& y) {
-    return x.kind != y.kind ? x.kind < y.kind : x.cable < y.cable;
+    const std::string kx = workspace::to_string(x.kind), ky = workspace::to_string(y.kind);
+    return kx != ky ? kx < ky : x.cable < y.cable;
   });
   for (const auto& l : leading) {
     k += ' ';
-    k += l.kind;
-    if (l.kind != "singular") {
+    k += workspace::to_string(l.kind);
+    if (l.kind != workspace::ConstraintKind::singular) {
       k += ' ';
       k += std::to_string(l.cable);
     }

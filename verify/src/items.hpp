@@ -44,7 +44,7 @@ inline bool same_limit(const Limit& a, const Limit& b) {
 // limit_residual > 0 strictly inside (-1 for the upper bounds tension and length, +1 for the
 // lower bounds slack and altitude).
 struct SliceConstraint {
-  std::string kind;
+  workspace::ConstraintKind kind = workspace::ConstraintKind::tension;
   Limit lim;
   double inside = -1.0;
 };
@@ -77,7 +77,7 @@ struct Context {
   }
   bool is_slack(const Limit& l) const {
     const SliceConstraint* c = find(l);
-    return c && c->kind == "slack";
+    return c && c->kind == workspace::ConstraintKind::slack;
   }
   std::string name_of(const Limit& l) const {
     const std::string j = std::to_string(l.cable + 1);

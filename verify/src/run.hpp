@@ -63,7 +63,7 @@ struct Runner {
     ArcInfo info;
     info.arc.model = info.sing.model = &ctx.model;
     info.arc.z = info.sing.z = ctx.z;
-    if (a.leading.size() == 1 && a.leading[0].kind == "singular") {
+    if (a.leading.size() == 1 && a.leading[0].kind == workspace::ConstraintKind::singular) {
       if constexpr (n != 6) {
         info.bad = "singular curves of robots with more than 6 cables are not verified";
         return info;
@@ -95,7 +95,7 @@ struct Runner {
     for (int j = 0; j < lead; ++j) {
       const auto lim = ctx.limit_of(a.leading[j]);
       if (!lim) {
-        info.bad = "leading constraint " + a.leading[j].kind + " " + std::to_string(a.leading[j].cable) +
+        info.bad = "leading constraint " + workspace::to_string(a.leading[j].kind) + " " + std::to_string(a.leading[j].cable) +
                    " is not a constraint of this slice";
         return info;
       }
@@ -385,7 +385,7 @@ struct Runner {
     int singular = 0;
     for (const auto& l : e.leading) {
       if (auto L = ctx.limit_of(l)) lim.push_back(*L);
-      singular += l.kind == "singular";
+      singular += l.kind == workspace::ConstraintKind::singular;
     }
     if (singular > 0) return fold_end(e, lim, singular, it);
     bool distinct = lim.size() == std::size_t(kLead + 1);
@@ -838,8 +838,9 @@ struct Runner {
   bool needs_border(std::size_t ai) const {
     if constexpr (n == 6) return false;
     if (arcs[ai].stationary) return arcs[ai].bad.empty();
-    const std::string& b = rep.arcs[ai].border;
-    return arcs[ai].bad.empty() && (b == "outer" || b == "interior" || b == "mixed");
+    using workspace::BorderRole;
+    const BorderRole b = rep.arcs[ai].border;
+    return arcs[ai].bad.empty() && (b == BorderRole::outer || b == BorderRole::interior || b == BorderRole::mixed);
   }
 
   KktFam kkt_family(const ArcInfo& info) const {
@@ -964,15 +965,15 @@ struct Runner {
       // The part at the arc's first vertex (piece 0) or last vertex (last piece) when the arc
       // splits there and claims the outer border.
       const workspace::Arc& a = rep.arcs[ai];
-      if (a.border == "outer" && !ps.tubes.empty()) {
+      if (a.border == workspace::BorderRole::outer && !ps.tubes.empty()) {
         const double sa = pt.P == ArcFam::X ? a.vertices[k].x : a.vertices[k].y;
         const double sb = pt.P == ArcFam::X ? a.vertices[k + 1].x : a.vertices[k + 1].y;
         const bool fwd = sa < sb;  // vertex k at the low end of the parameter
-        if (k == 0 && a.stop_backward == "split") {
+        if (k == 0 && a.stop_backward.kind == workspace::StopKind::split) {
           const std::size_t i = fwd ? 0 : ps.tubes.size() - 1;
           end_rates(am, info.arc, *owner[i], ps.tubes[i]);
         }
-        if (k + 2 == a.vertices.size() && a.stop_forward == "split") {
+        if (k + 2 == a.vertices.size() && a.stop_forward.kind == workspace::StopKind::split) {
           const std::size_t i = fwd ? ps.tubes.size() - 1 : 0;
           end_rates(am, info.arc, *owner[i], ps.tubes[i]);
         }
@@ -1142,7 +1143,7 @@ struct Runner {
         for (auto t = ps.tubes.rbegin(); t != ps.tubes.rend(); ++t) seq.push_back({&*t, false});
     }
     // A stationary piece is a claim of the outer border: its multipliers must be positive.
-    const bool claim_outer = a.border == "outer" || info.stationary;
+    const bool claim_outer = a.border == workspace::BorderRole::outer || info.stationary;
     double outer = 0.0, inside = 0.0, undecided = 0.0, total = 0.0;
     std::string split_note;
     for (std::size_t i = 0; i < seq.size(); ++i) {
@@ -1164,7 +1165,9 @@ struct Runner {
       // A split end: the first tube of the arc (stop_backward) or the last (stop_forward).
       // (Or, on a stationary piece, an end where it meets the piece of one cable less: a
       // multiplier reaches 0 there too.)
-      auto vanishes = [&](const std::string& stop) { return stop == "split" || (info.stationary && stop == "multiplier"); };
+      auto vanishes = [&](const workspace::Stop& stop) {
+        return stop.kind == workspace::StopKind::split || (info.stationary && stop.kind == workspace::StopKind::multiplier);
+      };
       const bool at_first = i == 0 && vanishes(a.stop_backward);
       const bool at_last = i + 1 == seq.size() && vanishes(a.stop_forward);
       if (claim_outer && (at_first || at_last)) {
@@ -1196,7 +1199,7 @@ struct Runner {
           std::snprintf(b, sizeof b,
                         "%s end at vertex %zu: %s decreases monotonically (simple zero) to 0 within %.3g m "
                         "(in %s) of the vertex, positive before",
-                        (at_last ? a.stop_forward : a.stop_backward).c_str(),
+                        workspace::to_string(at_last ? a.stop_forward : a.stop_backward).c_str(),
                         at_last ? a.vertices.size() - 1 : std::size_t(0), which.c_str(), eps,
                         psigns[ai][at_last ? psigns[ai].size() - 1 : 0].P == ArcFam::X ? "x" : "y");
           split_note += (split_note.empty() ? "" : "; ") + std::string(b);
@@ -1217,13 +1220,13 @@ struct Runner {
     else
       summary += "; lambda by Krawczyk on the stationarity system (linear in the multipliers) over the arc's tubes";
     const bool ok = claim_outer ? inside == 0.0 && undecided == 0.0
-                  : a.border == "interior" ? outer == 0.0 && undecided == 0.0
-                                           : false;
+                    : a.border == workspace::BorderRole::interior ? outer == 0.0 && undecided == 0.0
+                                                                  : false;
     if (ok) {
       it.certified = true;
       it.note = summary;
     } else {
-      it.reason = "border: the report says " + (info.stationary ? "stationary" : a.border) + "; " + summary;
+      it.reason = "border: the report says " + (info.stationary ? std::string("stationary") : workspace::to_string(a.border)) + "; " + summary;
     }
     return it;
   }
@@ -1334,7 +1337,7 @@ struct Runner {
       }
       out.push_back(arc);
       if constexpr (n > 6)
-        if (needs_border(a) || (arcs[a].bad.size() && rep.arcs[a].border == "outer")) out.push_back(border_item(a));
+        if (needs_border(a) || (arcs[a].bad.size() && rep.arcs[a].border == workspace::BorderRole::outer)) out.push_back(border_item(a));
     }
     for (; vi < point.size(); ++vi) out.push_back(point[vi]);
   }

@@ -1,4 +1,5 @@
 #include "catena/verify/verify.hpp"
+#include "catena/verify/json.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -61,10 +62,8 @@ CdprModel model_for_report(const workspace::Report& report, const Robot& robot_i
                          robot_in.file.string());
   const workspace::Slice& s = report.slice;
   if (!(std::isfinite(s.z) && std::isfinite(s.T) && s.T > 0.0)) throw InputError("report: slice z or T is not a finite positive number");
-  if (s.model != "sagging" && s.model != "ideal") throw InputError("report: slice.model must be sagging or ideal");
-  if (s.tension != "A" && s.tension != "B") throw InputError("report: slice.tension must be A or B");
   Robot robot = robot_in;
-  if (s.model == "ideal")
+  if (s.model == workspace::CableModel::ideal)
     for (Cable& c : robot.cables) c.ideal = true;
   CdprModel m(robot, Eigen::Vector3d::Zero());
   // The report's orientation, as the tracer used it.
@@ -98,18 +97,19 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
   // The constraints of the tracer's border_constraints (workspace/src/trace_setup.hpp), in its
   // order: tension; slack for ideal cables (always at B: an ideal cable's tension is the same
   // along it); length; altitude.
-  const bool ideal = s.model == "ideal";
+  using workspace::ConstraintKind;
+  const bool ideal = s.model == workspace::CableModel::ideal;
   if (ideal && s.T == detail::kSlackTension)
     throw InputError("report: an ideal slice with T = 1 N has its tension bound at the slack bound");
   for (int j = 0; j < n; ++j)
-    ctx.constraints.push_back({"tension", {s.tension == "A" ? LimitKind::tension_a : LimitKind::tension_b, j, s.T}, -1.0});
+    ctx.constraints.push_back({ConstraintKind::tension, {s.tension == workspace::TensionForm::A ? LimitKind::tension_a : LimitKind::tension_b, j, s.T}, -1.0});
   if (ideal)
     for (int j = 0; j < n; ++j)
-      ctx.constraints.push_back({"slack", {LimitKind::tension_b, j, detail::kSlackTension}, 1.0});
+      ctx.constraints.push_back({ConstraintKind::slack, {LimitKind::tension_b, j, detail::kSlackTension}, 1.0});
   if (s.L_max > 0.0)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({"length", {LimitKind::length, j, s.L_max}, -1.0});
+    for (int j = 0; j < n; ++j) ctx.constraints.push_back({ConstraintKind::length, {LimitKind::length, j, s.L_max}, -1.0});
   if (s.has_h)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({"altitude", {LimitKind::altitude, j, s.h}, 1.0});
+    for (int j = 0; j < n; ++j) ctx.constraints.push_back({ConstraintKind::altitude, {LimitKind::altitude, j, s.h}, 1.0});
 
   VerificationResult res;
   res.precision = options.precision;

@@ -21,7 +21,7 @@ void check_branches(const Whole& w, std::vector<ItemResult>& out) {
   std::string why;
   int count = 1;
   std::string how = "one IK solution at the start pose";
-  if (r.cables == 6 && r.slice.model == "sagging") {
+  if (r.cables == 6 && r.slice.model == workspace::CableModel::sagging) {
     IkEnumerationOptions eo;
     eo.L_max = r.slice.L_max > 0.0 ? r.slice.L_max : 100.0;
     eo.threads = std::max(1, w.opt.threads);

@@ -315,7 +315,8 @@ void check_regions(const Whole& w, std::vector<ItemResult>& out) {
   for (const workspace::Arc& a : w.rep.arcs) {
     if (none_claimed) break;
     if (!why.empty()) break;
-    const bool border = w.rep.cables == 6 ? a.kind != "singular" : a.border == "outer";
+    const bool border =
+        w.rep.cables == 6 ? a.kind != workspace::ConstraintKind::singular : a.border == workspace::BorderRole::outer;
     if (border && !bounding.count(a.id)) why = "arc " + std::to_string(a.id) + " bounds no region";
   }
   const double slack = 1e-9 * std::max(1.0, sum);

@@ -20,7 +20,9 @@ bool holds_constraints(const workspace::EndPoint& e, const workspace::Arc& a) {
   return true;
 }
 
-bool is_fold_end(const workspace::EndPoint& e) { return !e.leading.empty() && e.leading[0].kind == "singular"; }
+bool is_fold_end(const workspace::EndPoint& e) {
+  return !e.leading.empty() && e.leading[0].kind == workspace::ConstraintKind::singular;
+}
 
 // The arc named in a piece's `start` ("split of arc 12 (...)", "multiplier of arc 3 (cable 2)",
 // "cable 4 at T of arc 7"), or -1.
@@ -34,16 +36,16 @@ int origin_arc(const std::string& start) {
   return digits > 0 && digits < 9 ? id : -1;
 }
 
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
 // Why one end of arc `a` is not a closed end of the border ("" when it is). `last`: the forward
 // end (its last vertex), else the backward end (its first vertex).
 std::string open_end(const Whole& w, const workspace::Arc& a, bool last) {
   const workspace::Vertex& v = last ? a.vertices.back() : a.vertices.front();
-  const std::string& stop = last ? a.stop_forward : a.stop_backward;
-  const bool singular = a.kind == "singular";
+  using workspace::StopKind;
+  const workspace::Stop& stop = last ? a.stop_forward : a.stop_backward;
+  const std::string named = "(stop '" + workspace::to_string(stop) + "')";
+  const bool singular = a.kind == workspace::ConstraintKind::singular;
   // At one of its end-points (for a singular curve: a fold end, where it stops at a bound).
-  if (stop == "end-point" || stop == "start" || (singular && stop == "bound")) {
+  if (stop.kind == StopKind::end_point || stop.kind == StopKind::start || (singular && stop.kind == StopKind::bound)) {
     for (int id : a.end_points) {
       const workspace::EndPoint* e = w.end_point_by_id(id);
       if (!e || !same_point(e->x, e->y, v.x, v.y)) continue;
@@ -54,25 +56,25 @@ std::string open_end(const Whole& w, const workspace::Arc& a, bool last) {
         return "end-point " + std::to_string(id) + " does not hold the arc's leading constraints";
       return "";
     }
-    return "no end-point of the arc lies at this end (stop '" + stop + "')";
+    return "no end-point of the arc lies at this end " + named;
   }
   // Links to the next piece of the same border (n > 6): the piece that starts here names this arc.
-  if (last && (stop == "split" || stop == "multiplier" || starts_with(stop, "cable ")) &&
-      stop.find("untraced") == std::string::npos) {
+  const bool linked = stop.kind == StopKind::split || stop.kind == StopKind::multiplier || stop.kind == StopKind::cable_at_T;
+  if (last && linked && !stop.untraced) {
     for (const workspace::Arc& b : w.rep.arcs)
       if (b.id != a.id && !b.vertices.empty() && origin_arc(b.start) == a.id &&
           b.vertices.front().x == v.x && b.vertices.front().y == v.y)
         return "";
-    if (const int to = origin_arc(stop); to >= 0)  // "cable j at T, split of arc N": it meets arc N here
-      if (const workspace::Arc* b = w.arc_by_id(to); b && w.on_arc(*b, v.x, v.y)) return "";
-    return "no piece continues the border from this end (stop '" + stop + "')";
+    if (stop.arc >= 0)  // "cable j at T, split of arc N": it meets arc N here
+      if (const workspace::Arc* b = w.arc_by_id(stop.arc); b && w.on_arc(*b, v.x, v.y)) return "";
+    return "no piece continues the border from this end " + named;
   }
-  if (!last && (stop == "split" || stop == "multiplier" || starts_with(stop, "cable "))) {
+  if (!last && linked) {
     const int from = origin_arc(a.start);
     if (const workspace::Arc* b = from >= 0 ? w.arc_by_id(from) : nullptr; b && w.on_arc(*b, v.x, v.y)) return "";
     return "the piece it starts from ('" + a.start + "') does not pass through its first vertex";
   }
-  return "the border is open there (stop '" + stop + "')";
+  return "the border is open there " + named;
 }
 
 // Consecutive pieces that are graphs over the same coordinate (the tubes' parameter: the one along
@@ -115,8 +117,9 @@ void check_topology(const Whole& w, std::vector<ItemResult>& out) {
       it.x = a.vertices.front().x;
       it.y = a.vertices.front().y;
       const workspace::Vertex &f = a.vertices.front(), &l = a.vertices.back();
-      if (a.closed || a.stop_forward == "closed" || a.stop_backward == "closed") {
-        if (!(a.closed && a.stop_forward == "closed" && a.stop_backward == "closed"))
+      const bool fwd = a.stop_forward.kind == workspace::StopKind::closed, bwd = a.stop_backward.kind == workspace::StopKind::closed;
+      if (a.closed || fwd || bwd) {
+        if (!(a.closed && fwd && bwd))
           why = "'closed' and the stops disagree";
         else if (!(f.x == l.x && f.y == l.y))
           why = "a closed arc whose last vertex is not its first";

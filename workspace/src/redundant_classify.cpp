@@ -9,13 +9,13 @@
 
 namespace catena::workspace::detail {
 
-std::string ArcRole::role() const {
+BorderRole ArcRole::role() const {
   const double total = outer + interior + outside;
-  if (total <= 0.0) return "none";
-  if (outer >= 0.95 * total) return "outer";
-  if (interior >= 0.95 * total) return "interior";
-  if (outside >= 0.95 * total) return "outside";
-  return "mixed";
+  if (total <= 0.0) return BorderRole::none;
+  if (outer >= 0.95 * total) return BorderRole::outer;
+  if (interior >= 0.95 * total) return BorderRole::interior;
+  if (outside >= 0.95 * total) return BorderRole::outside;
+  return BorderRole::mixed;
 }
 
 namespace {
@@ -143,8 +143,8 @@ ClassifyOutput classify_arcs(const ClassifyInput& in, Report& rep) {
       const P2 t = unit_tangent(a0, b0);
       b0 = {b0[0] + 1e-3 * t[0], b0[1] + 1e-3 * t[1]};
     };
-    if (a.stop_forward == "bound" || a.stop_forward == "singular") extend(true);
-    if (a.stop_backward == "bound" || a.stop_backward == "singular") extend(false);
+    if (a.stop_forward.kind == StopKind::bound || a.stop_forward.kind == StopKind::singular) extend(true);
+    if (a.stop_backward.kind == StopKind::bound || a.stop_backward.kind == StopKind::singular) extend(false);
     curves.push_back(p);
   }
   drop_repeated_pieces(rep, curves);

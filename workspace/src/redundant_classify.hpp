@@ -16,7 +16,7 @@ namespace catena::workspace::detail {
 
 struct ArcRole {
   double outer = 0.0, interior = 0.0, outside = 0.0;  // length of the arc's edges of each kind [m]
-  std::string role() const;  // outer | interior | mixed | outside | none
+  BorderRole role() const;  // outer | interior | mixed | outside | none
 };
 
 struct ClassifyInput {

@@ -28,7 +28,7 @@ struct Start {
   std::vector<double> u;
   int dropped = -1, added = -1;
   std::string origin;        // the arc's `start`
-  std::string origin_event;  // its stop_backward
+  Stop origin_event;         // its stop_backward
   int split = -1;            // index of the split point it comes from
 };
 
@@ -67,7 +67,7 @@ class PieceTracer {
     return f;
   }
   double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }
-  bool is_tension(int c) const { return cons_[c].lead.kind == "tension"; }
+  bool is_tension(int c) const { return cons_[c].lead.kind == ConstraintKind::tension; }
   std::string cable_name(int c) const { return std::to_string(cons_[c].lead.cable); }
   void say(const std::string& m) const {
     if (in_.say) in_.say("stationary", m);
@@ -244,7 +244,7 @@ void PieceTracer<n>::follow(const Start& s) {
   Arc arc;
   arc.id = int(rep_.arcs.size());
   arc.branch = 0;
-  arc.kind = "tension";
+  arc.kind = ConstraintKind::tension;
   for (int c : s.cables) arc.leading.push_back(cons_[c].lead);
   arc.start = s.origin;
   arc.stop_backward = s.origin_event;
@@ -276,10 +276,10 @@ void PieceTracer<n>::follow(const Start& s) {
     if (certify && opt_.certified) pending_.push_back({arc.id, int(arc.vertices.size()), axis, zero, extra});
     arc.vertices.push_back(std::move(v));
   };
-  auto finish = [&](const std::string& stop) {
+  auto finish = [&](const Stop& stop) {
     arc.stop_forward = stop;
     say("piece " + std::to_string(arc.id) + " (" + std::to_string(k) + " cables): " +
-        std::to_string(arc.vertices.size()) + " vertices, " + arc.start + " -> " + stop);
+        std::to_string(arc.vertices.size()) + " vertices, " + arc.start + " -> " + to_string(stop));
     leading_[arc.id] = s.cables;
     kkt_.push_back(signs);
     rep_.arcs.push_back(std::move(arc));
@@ -292,7 +292,7 @@ void PieceTracer<n>::follow(const Start& s) {
     else if (s.added >= 0) zero = int(std::find(s.cables.begin(), s.cables.end(), s.added) - s.cables.begin());
     add_vertex(u, 0, extra >= 0 || (zero >= 0 && zero < k), true, zero, extra);
   }
-  if (!t0) return finish("singular");
+  if (!t0) return finish({StopKind::singular});
   double side = 1.0;
   {
     const double hprobe = 1e-4;
@@ -319,7 +319,7 @@ void PieceTracer<n>::follow(const Start& s) {
       rep_.singular_points.push_back({int(rep_.singular_points.size()), 0, u[F::X], u[F::Y],
                                       std::vector<double>(u.begin(), u.begin() + Q), "piece " + std::to_string(arc.id),
                                       false});
-      return finish("singular");
+      return finish({StopKind::singular});
     }
     const double sg = (*t)[F::X] * dir[0] + (*t)[F::Y] * dir[1] < 0.0 ? -1.0 : 1.0;
     const int axis = std::fabs((*t)[F::X]) >= std::fabs((*t)[F::Y]) ? 0 : 1;
@@ -353,7 +353,7 @@ void PieceTracer<n>::follow(const Start& s) {
       rep_.singular_points.push_back({int(rep_.singular_points.size()), 0, u[F::X], u[F::Y],
                                       std::vector<double>(u.begin(), u.begin() + Q), "piece " + std::to_string(arc.id),
                                       false});
-      return finish("singular");
+      return finish({StopKind::singular});
     }
     const std::array<double, N>& un = *next;
     // Events between u and un: a multiplier reaching 0, another constraint reaching its bound.
@@ -393,7 +393,7 @@ void PieceTracer<n>::follow(const Start& s) {
         add_vertex(un, axis, true);
         rep_.notes.push_back("stationary piece " + std::to_string(arc.id) + ": an event near (" +
                              std::to_string(un[F::X]) + ", " + std::to_string(un[F::Y]) + ") did not refine");
-        return finish("lost");
+        return finish({StopKind::lost});
       }
       add_vertex(*ue, axis, true, true, ev_lambda, ev_cons);
       std::vector<double> uv(ue->begin(), ue->end());
@@ -414,17 +414,17 @@ void PieceTracer<n>::follow(const Start& s) {
           for (std::size_t j = 1; j < lam.size(); ++j) nx.u.push_back(lam[j]);
           nx.dropped = c;
           nx.origin = "multiplier" + here + " (cable " + cable_name(c) + ")";
-          nx.origin_event = "multiplier";
+          nx.origin_event = {StopKind::multiplier};
           queue_.push_back(nx);
         } else {
           rep_.notes.push_back("stationary piece " + std::to_string(arc.id) +
                                ": the multiplier of its only cable cannot vanish (sum 1)");
         }
-        return finish("multiplier");
+        return finish({StopKind::multiplier});
       }
       const int c = ev_cons;
-      if (!is_tension(c)) return finish("bound");
-      const std::string stop = "cable " + cable_name(c) + " at T";
+      if (!is_tension(c)) return finish({StopKind::bound});
+      const Stop stop{StopKind::cable_at_T, cons_[c].lead.cable};
       // The (k + 1)-cable family at this point, lambda_c = 0.
       std::vector<int> more = s.cables;
       more.push_back(c);
@@ -433,7 +433,7 @@ void PieceTracer<n>::follow(const Start& s) {
         for (SplitPoint& sp : splits_)
           if (sp.cables == more && sp.zero == c && std::hypot(sp.x - (*ue)[F::X], sp.y - (*ue)[F::Y]) < 1e-5) {
             sp.used = true;
-            return finish(stop + ", split of arc " + std::to_string(sp.arc));
+            return finish({StopKind::cable_at_T, stop.cable, sp.arc});
           }
         ++unlinked_;
         rep_.notes.push_back("stationary piece " + std::to_string(arc.id) + " meets the arc of cables " +
@@ -444,7 +444,7 @@ void PieceTracer<n>::follow(const Start& s) {
                              }() +
                              " at (" + std::to_string((*ue)[F::X]) + ", " + std::to_string((*ue)[F::Y]) +
                              ") where no traced arc splits: that arc's outer part is not traced");
-        return finish(stop + ", untraced arc");
+        return finish({StopKind::cable_at_T, stop.cable, -1, true});
       }
       if constexpr (k + 1 < K) {
         if (!piece_end_at(more, (*ue)[F::X], (*ue)[F::Y])) {
@@ -465,7 +465,7 @@ void PieceTracer<n>::follow(const Start& s) {
     }
     add_vertex(un, axis, true);
     const P2 pn{un[F::X], un[F::Y]};
-    if (!(soc(un) > 0.0)) return finish("singular");
+    if (!(soc(un) > 0.0)) return finish({StopKind::singular});
     if (closes_loop(path, pn, 0.75 * h) &&
         [&] {
           double d = 0.0;
@@ -473,15 +473,15 @@ void PieceTracer<n>::follow(const Start& s) {
           return d < 0.05;
         }()) {
       arc.closed = true;
-      return finish("closed");
+      return finish({StopKind::closed});
     }
     dir = unit_tangent(path.back(), pn);
     path.push_back(pn);
     u = un;
-    if (std::hypot(pn[0] - opt_.start_x, pn[1] - opt_.start_y) > opt_.range) return finish("range");
+    if (std::hypot(pn[0] - opt_.start_x, pn[1] - opt_.start_y) > opt_.range) return finish({StopKind::range});
     if (iters <= 4) h = std::min(1.5 * h, hmax);
   }
-  finish("steps");
+  finish({StopKind::steps});
 }
 
 template <int n>
@@ -508,7 +508,7 @@ void PieceTracer<n>::run() {
     for (std::size_t j = 1; j < lam.size(); ++j) s.u.push_back(lam[j]);
     s.dropped = sp.zero;
     s.origin = "split of arc " + std::to_string(sp.arc) + " (cable " + cable_name(sp.zero) + ")";
-    s.origin_event = "split";
+    s.origin_event = {StopKind::split};
     s.split = int(i);
     splits_[i].used = true;
     if (piece_end_at(s.cables, sp.x, sp.y)) continue;

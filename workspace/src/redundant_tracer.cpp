@@ -223,7 +223,7 @@ class RedundantTracer {
   std::string leading_name(const std::vector<int>& lead) const {
     std::ostringstream s;
     for (std::size_t j = 0; j < lead.size(); ++j)
-      s << (j ? "," : "") << cons_[lead[j]].lead.kind[0] << cons_[lead[j]].lead.cable;
+      s << (j ? "," : "") << to_string(cons_[lead[j]].lead.kind)[0] << cons_[lead[j]].lead.cable;
     return s.str();
   }
   template <class S, std::size_t N>
@@ -253,7 +253,7 @@ class RedundantTracer {
            bool& certified, Z& border);
   void extremal_search(const Qv& q0, int axis, double sign, std::vector<Extremal>& out);
   int solve_end_point(const std::vector<int>& lead, int c_other, const double* q_guess, double x, double y, int arc);
-  std::string follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
+  Stop follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
                      std::vector<Vertex>& out, int& end_point);
   void trace_arc_from(const std::vector<int>& lead, const Z& z0, int axis, double fixed, const std::string& start,
                       bool both_ways, P2 dir, int from_end_point);
@@ -609,7 +609,7 @@ void RedundantTracer<n>::extremal_search(const Qv& q0, int axis, double sign, st
       return;
     }
     if (r == 1)
-      say("extremal", dir + ": " + cons_[active.back()].lead.kind + " " + std::to_string(cons_[active.back()].lead.cable) +
+      say("extremal", dir + ": " + to_string(cons_[active.back()].lead.kind) + " " + std::to_string(cons_[active.back()].lead.cable) +
                           " reaches its bound at " + (axis == 0 ? "x = " : "y = ") + std::to_string(p));
     if (r == 2) {
       std::vector<int> lead = active;
@@ -687,7 +687,7 @@ int RedundantTracer<n>::solve_end_point(const std::vector<int>& lead, int c_othe
 }
 
 template <int n>
-std::string RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
+Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
                                        std::vector<Vertex>& out, int& end_point) {
   constexpr int N = Q + 1;
   end_point = -1;
@@ -710,7 +710,7 @@ std::string RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int ax
   for (int it = 0; it < opt_.max_vertices; ++it) {
     auto make = [&](double pp) { return arc_system(lead, axis, pp); };
     const auto dz = parameter_derivative(make, p, z);
-    if (!dz.allFinite()) return "singular";
+    if (!dz.allFinite()) return {StopKind::singular};
     P2 t;
     t[1 - axis] = 1.0;
     t[axis] = dz(N - 1);
@@ -750,7 +750,7 @@ std::string RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int ax
     if (!st.ok) {
       rep_.singular_points.push_back({int(rep_.singular_points.size()), 0, here[0], here[1],
                                       std::vector<double>(z.begin(), z.begin() + Q), "arc " + std::to_string(arc_id), false});
-      return opt_.certified ? "singular" : "lost";
+      return {opt_.certified ? StopKind::singular : StopKind::lost};
     }
     const P2 next = pose(st.z, axis, p + st.eps);
     const auto sys_next = arc_system(lead, axis, p + st.eps);
@@ -764,24 +764,24 @@ std::string RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int ax
         const EndPoint& ep = rep_.end_points[e];
         out.push_back(make_vertex(ep.x, ep.y, ep.q.data(), false, 0.0));
         end_point = e;
-        return "end-point";
+        return {StopKind::end_point};
       }
       out.push_back(make_vertex(pi[0], pi[1], zi.data(), false, residual_of(sys_next, zi)));
-      return "bound";
+      return {StopKind::bound};
     }
-    if (!fx_positive(st.z.data())) return "bound";
+    if (!fx_positive(st.z.data())) return {StopKind::bound};
     if (closes_loop(path, next, 0.75 * std::max(std::fabs(st.eps), 1e-3)) &&
         q_distance(std::vector<double>(st.z.begin(), st.z.begin() + Q), q_first, Q) < 0.05)
-      return "closed";
+      return {StopKind::closed};
     out.push_back(make_vertex(next[0], next[1], st.z.data(), st.certified, residual_of(sys_next, st.z)));
     path.push_back(next);
     dir = unit_tangent(here, next);
     z = st.z;
     p += st.eps;
     eps = opt_.certified ? std::min(next_eps, opt_.step) : opt_.step;
-    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return "range";
+    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return {StopKind::range};
   }
-  return "steps";
+  return {StopKind::steps};
 }
 
 template <int n>
@@ -816,13 +816,13 @@ void RedundantTracer<n>::trace_arc_from(const std::vector<int>& lead, const Z& z
   std::vector<Vertex> fwd, bwd;
   int e_f = -1, e_b = -1;
   arc.stop_forward = follow(lead, z0, axis, fixed, dir, arc.id, fwd, e_f);
-  if (arc.stop_forward == "closed") {
+  if (arc.stop_forward.kind == StopKind::closed) {
     arc.closed = true;
-    arc.stop_backward = "closed";
+    arc.stop_backward = {StopKind::closed};
   } else if (both_ways) {
     arc.stop_backward = follow(lead, z0, axis, fixed, {-dir[0], -dir[1]}, arc.id, bwd, e_b);
   } else {
-    arc.stop_backward = from_end_point >= 0 ? "end-point" : "start";
+    arc.stop_backward = {from_end_point >= 0 ? StopKind::end_point : StopKind::start};
     e_b = from_end_point;
   }
   std::reverse(bwd.begin(), bwd.end());
@@ -837,8 +837,8 @@ void RedundantTracer<n>::trace_arc_from(const std::vector<int>& lead, const Z& z
     if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
   }
   say("continuation", "arc " + std::to_string(arc.id) + " (" + leading_name(lead) + "): " +
-                          std::to_string(arc.vertices.size()) + " vertices, stops " + arc.stop_forward + " / " +
-                          arc.stop_backward);
+                          std::to_string(arc.vertices.size()) + " vertices, stops " + to_string(arc.stop_forward) + " / " +
+                          to_string(arc.stop_backward));
   rep_.arcs.push_back(std::move(arc));
 }
 
@@ -990,7 +990,7 @@ double RedundantTracer<n>::lower_tensions(const Eigen::Vector3d& C, std::vector<
   constexpr int R = 2 * n + 6, D = Q - R;
   std::vector<int> tension;
   for (int c = 0; c < int(cons_.size()); ++c)
-    if (cons_[c].lead.kind == "tension") tension.push_back(c);
+    if (cons_[c].lead.kind == ConstraintKind::tension) tension.push_back(c);
   auto largest = [&](const std::vector<double>& qq) -> double {
     if (!fx_positive(qq.data())) return INFINITY;
     double v = -INFINITY;
@@ -1143,9 +1143,9 @@ void RedundantTracer<n>::split_by_kkt() {
         if (p > 0) {
           // The previous piece, whose last vertex is this one's first (ids as renumbered here).
           b.start = "split of arc " + std::to_string(b.id - 1) + " (" + a.start + ")";
-          b.stop_backward = "split";
+          b.stop_backward = {StopKind::split};
         }
-        if (p + 1 < pieces) b.stop_forward = "split";
+        if (p + 1 < pieces) b.stop_forward = {StopKind::split};
         b.end_points.clear();
         for (int e : a.end_points) {
           const EndPoint& ep = rep_.end_points[e];
@@ -1194,15 +1194,15 @@ void RedundantTracer<n>::classify() {
       mixed += s < 0;
       degenerate += s == 0;
     }
-    if (arc.border == "outer" && (mixed > 0 || degenerate > 0)) arc.border = "mixed";
-    outer += arc.border == "outer";
-    interior += arc.border == "interior";
-    if (arc.border == "outer" || arc.border == "interior") {
+    if (arc.border == BorderRole::outer && (mixed > 0 || degenerate > 0)) arc.border = BorderRole::mixed;
+    outer += arc.border == BorderRole::outer;
+    interior += arc.border == BorderRole::interior;
+    if (arc.border == BorderRole::outer || arc.border == BorderRole::interior) {
       ++kkt_checked;
-      const bool agree = arc.border == "outer" ? mixed == 0 : mixed >= one;  // outer: every vertex
+      const bool agree = arc.border == BorderRole::outer ? mixed == 0 : mixed >= one;  // outer: every vertex
       kkt_agree += agree;
     }
-    roles << (a ? ", " : "") << arc.id << ":" << arc.border << "(kkt " << one << "+/" << mixed << "-)";
+    roles << (a ? ", " : "") << arc.id << ":" << to_string(arc.border) << "(kkt " << one << "+/" << mixed << "-)";
   }
   rep_.counts["faces"] = out.faces;
   rep_.counts["faces_inside"] = out.faces_inside;

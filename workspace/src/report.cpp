@@ -1,7 +1,6 @@
 #include "catena/workspace/report.hpp"
 
 #include <cmath>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +10,29 @@
 namespace catena::workspace {
 
 using nlohmann::json;
+
+// The JSON form of each part (nlohmann's to_json/from_json, found by argument-dependent lookup).
+void to_json(json& j, const Slice& v);
+void from_json(const json& j, Slice& v);
+void to_json(json& j, const Leading& v);
+void from_json(const json& j, Leading& v);
+void to_json(json& j, const Vertex& v);
+void from_json(const json& j, Vertex& v);
+void to_json(json& j, const Arc& v);
+void from_json(const json& j, Arc& v);
+void to_json(json& j, const EndPoint& v);
+void from_json(const json& j, EndPoint& v);
+void to_json(json& j, const Probe& v);
+void from_json(const json& j, Probe& v);
+void to_json(json& j, const Crossing& v);
+void from_json(const json& j, Crossing& v);
+void to_json(json& j, const SingularPoint& v);
+void from_json(const json& j, SingularPoint& v);
+void to_json(json& j, const Region& v);
+void from_json(const json& j, Region& v);
+void to_json(json& j, const Report& v);
+void from_json(const json& j, Report& v);
+
 
 namespace {
 
@@ -37,9 +59,16 @@ std::vector<double> get_nums(const json& j) {
   return v;
 }
 
-const std::set<std::string> kKinds{"tension", "slack", "length", "altitude", "singular"};
+// The value named by the JSON word j, or the error "<where>unknown <what> '<word>'".
+template <class E>
+E get_name(const json& j, const std::string& what, const std::string& where = "") {
+  const std::string s = j.get<std::string>();
+  if (const auto v = parse_name<E>(s)) return *v;
+  throw std::runtime_error(where + "unknown " + what + " '" + s + "'");
+}
 
 }  // namespace
+
 
 std::vector<int> Arc::cables() const {
   std::vector<int> c;
@@ -54,8 +83,8 @@ void to_json(json& j, const Slice& v) {
            {"start", {v.start_x, v.start_y}},
            {"L_max", v.L_max > 0 ? json(v.L_max) : json(nullptr)},
            {"h", v.has_h ? json(v.h) : json(nullptr)},
-           {"model", v.model},
-           {"tension", v.tension},
+           {"model", to_string(v.model)},
+           {"tension", to_string(v.tension)},
            {"certified", v.certified},
            {"step", v.step}};
 }
@@ -71,16 +100,15 @@ void from_json(const json& j, Slice& v) {
   v.L_max = j.at("L_max").is_null() ? 0.0 : j.at("L_max").get<double>();
   v.has_h = !j.at("h").is_null();
   v.h = v.has_h ? j.at("h").get<double>() : 0.0;
-  v.model = j.value("model", std::string("sagging"));
-  v.tension = j.value("tension", std::string("B"));
+  v.model = j.contains("model") ? get_name<CableModel>(j.at("model"), "slice.model") : CableModel::sagging;
+  v.tension = j.contains("tension") ? get_name<TensionForm>(j.at("tension"), "slice.tension") : TensionForm::B;
   v.certified = j.at("certified").get<bool>();
   v.step = j.value("step", 0.0);
 }
 
-void to_json(json& j, const Leading& v) { j = json{{"kind", v.kind}, {"cable", v.cable}}; }
+void to_json(json& j, const Leading& v) { j = json{{"kind", to_string(v.kind)}, {"cable", v.cable}}; }
 void from_json(const json& j, Leading& v) {
-  v.kind = j.at("kind").get<std::string>();
-  if (!kKinds.count(v.kind)) throw std::runtime_error("unknown constraint kind '" + v.kind + "'");
+  v.kind = get_name<ConstraintKind>(j.at("kind"), "constraint kind");
   v.cable = j.at("cable").get<int>();
 }
 
@@ -101,33 +129,33 @@ void from_json(const json& j, Vertex& v) {
 void to_json(json& j, const Arc& v) {
   j = json{{"id", v.id},
            {"branch", v.branch},
-           {"kind", v.kind},
+           {"kind", to_string(v.kind)},
            {"leading", v.cables()},
            {"constraints", v.leading},
            {"vertices", v.vertices},
            {"start", v.start},
-           {"stop", {v.stop_forward, v.stop_backward}},
+           {"stop", {to_string(v.stop_forward), to_string(v.stop_backward)}},
            {"closed", v.closed},
            {"end_points", v.end_points}};
-  if (!v.border.empty()) j["border"] = v.border;
+  if (v.border != BorderRole::unclassified) j["border"] = to_string(v.border);
 }
 void from_json(const json& j, Arc& v) {
   v.id = j.at("id").get<int>();
   v.branch = j.at("branch").get<int>();
-  v.kind = j.at("kind").get<std::string>();
-  if (!kKinds.count(v.kind)) throw std::runtime_error("arc " + std::to_string(v.id) + ": unknown kind '" + v.kind + "'");
+  const std::string arc = "arc " + std::to_string(v.id) + ": ";
+  v.kind = get_name<ConstraintKind>(j.at("kind"), "kind", arc);
   v.leading = j.at("constraints").get<std::vector<Leading>>();
   const auto cables = j.at("leading").get<std::vector<int>>();
   if (cables != v.cables()) throw std::runtime_error("arc " + std::to_string(v.id) + ": 'leading' disagrees with 'constraints'");
   v.vertices = j.at("vertices").get<std::vector<Vertex>>();
   v.start = j.at("start").get<std::string>();
-  const auto stop = j.at("stop").get<std::vector<std::string>>();
-  if (stop.size() != 2) throw std::runtime_error("arc " + std::to_string(v.id) + ": 'stop' must have 2 entries");
-  v.stop_forward = stop[0];
-  v.stop_backward = stop[1];
+  const json& stop = j.at("stop");
+  if (!stop.is_array() || stop.size() != 2) throw std::runtime_error(arc + "'stop' must have 2 entries");
+  v.stop_forward = get_name<Stop>(stop[0], "stop", arc);
+  v.stop_backward = get_name<Stop>(stop[1], "stop", arc);
   v.closed = j.at("closed").get<bool>();
   v.end_points = j.at("end_points").get<std::vector<int>>();
-  v.border = j.contains("border") ? j.at("border").get<std::string>() : std::string();
+  v.border = j.contains("border") ? get_name<BorderRole>(j.at("border"), "border role", arc) : BorderRole::unclassified;
 }
 
 void to_json(json& j, const EndPoint& v) {
@@ -150,16 +178,16 @@ void from_json(const json& j, EndPoint& v) {
 void to_json(json& j, const Probe& v) {
   json H = json::array();
   for (const auto& h : v.H) H.push_back(nums(h));
-  j = json{{"arc", v.arc}, {"direction", v.direction}, {"s", v.s}, {"H_over_T2", H}, {"stop", v.stop}};
+  j = json{{"arc", v.arc}, {"direction", to_string(v.direction)}, {"s", v.s}, {"H_over_T2", H}, {"stop", to_string(v.stop)}};
 }
 void from_json(const json& j, Probe& v) {
   v.arc = j.at("arc").get<int>();
-  v.direction = j.at("direction").get<std::string>();
+  v.direction = get_name<Direction>(j.at("direction"), "probe direction");
   v.s = j.at("s").get<std::vector<double>>();
   v.H.clear();
   for (const json& h : j.at("H_over_T2")) v.H.push_back(get_nums(h));
   if (v.H.size() != v.s.size()) throw std::runtime_error("probe: 's' and 'H_over_T2' differ in length");
-  v.stop = j.at("stop").get<std::string>();
+  v.stop = get_name<ProbeStop>(j.at("stop"), "probe stop");
 }
 
 void to_json(json& j, const Crossing& v) {
@@ -276,7 +304,7 @@ std::string polylines_csv(const Report& r) {
     }
     for (std::size_t k = 0; k < a.vertices.size(); ++k) {
       const Vertex& v = a.vertices[k];
-      os << a.id << ',' << a.branch << ',' << a.kind << ',' << lead << ',' << k << ',' << v.x << ','
+      os << a.id << ',' << a.branch << ',' << to_string(a.kind) << ',' << lead << ',' << k << ',' << v.x << ','
          << v.y << ',' << (v.certified ? 1 : 0) << '\n';
     }
   }

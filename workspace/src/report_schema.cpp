@@ -9,6 +9,7 @@
 #include <string>
 
 #include "catena/robots/json_input.hpp"
+#include "catena/workspace/report.hpp"
 #include "report_schema.hpp"
 
 namespace catena::workspace {
@@ -65,14 +66,21 @@ class Schema {
     if (!v.is_string()) fail(field, "must be a string");
     return v.get<std::string>();
   }
-  std::string one_of(const json& v, const std::string& field, const std::set<std::string>& names) const {
+  // A word of the closed set E (report.hpp).
+  template <class E>
+  E name(const json& v, const std::string& field) const {
     const std::string s = text(v, field);
-    if (!names.count(s)) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      fail(field, "'" + s + "' is not one of " + list);
-    }
-    return s;
+    const std::optional<E> e = parse_name<E>(s);
+    if (!e) fail(field, "'" + s + "' is not one of " + word_list<E>());
+    return *e;
+  }
+  // Why an arc stopped: a StopKind's word, or "cable <1..n> at T".
+  Stop stop(const json& v, const std::string& field, int n) const {
+    const std::string s = text(v, field);
+    const std::optional<Stop> e = parse_name<Stop>(s);
+    if (!e || (e->kind == StopKind::cable_at_T && e->cable > n))
+      fail(field, "'" + s + "' is not one of " + word_list<StopKind>() + ", cable <1.." + std::to_string(n) + "> at T");
+    return *e;
   }
   const json& array(const json& v, const std::string& field) const {
     if (!v.is_array()) fail(field, "must be an array");
@@ -94,7 +102,6 @@ class Schema {
 
 constexpr double kMaxCoordinate = 1e4;    // [m], as robot files
 constexpr double kMaxUnknown = 1e12;      // forces [N], lengths [m], kernel and multiplier entries
-const std::set<std::string> kKinds{"tension", "slack", "length", "altitude", "singular"};
 
 }  // namespace
 
@@ -114,8 +121,8 @@ void check_report_schema(const json& j) {
   s.numbers(sl["start"], "slice.start", 2, -kMaxCoordinate, kMaxCoordinate);
   s.number_or_null(sl["L_max"], "slice.L_max", 1e-9, kMaxCoordinate);  // null: no limit
   s.number_or_null(sl["h"], "slice.h", -kMaxCoordinate, kMaxCoordinate);
-  s.one_of(sl["model"], "slice.model", {"sagging", "ideal"});
-  s.one_of(sl["tension"], "slice.tension", {"A", "B"});
+  s.name<CableModel>(sl["model"], "slice.model");
+  s.name<TensionForm>(sl["tension"], "slice.tension");
   s.boolean(sl["certified"], "slice.certified");
   s.number(sl["step"], "slice.step", 0.0, 10.0);
 
@@ -149,8 +156,8 @@ void check_report_schema(const json& j) {
   // A constraint {"kind", "cable"}: cable 1..n, 0 for "singular".
   const auto constraint = [&](const json& c, const std::string& f) {
     s.fields(c, f, {"kind", "cable"});
-    const std::string kind = s.one_of(c["kind"], f + ".kind", kKinds);
-    if (kind == "singular") s.integer(c["cable"], f + ".cable", 0, 0);
+    const ConstraintKind kind = s.name<ConstraintKind>(c["kind"], f + ".kind");
+    if (kind == ConstraintKind::singular) s.integer(c["cable"], f + ".cable", 0, 0);
     else s.integer(c["cable"], f + ".cable", 1, n);
     return kind;
   };
@@ -166,9 +173,9 @@ void check_report_schema(const json& j) {
     s.fields(arc, f, {"id", "branch", "kind", "leading", "constraints", "vertices", "start", "stop", "closed", "end_points"},
              {"border"});
     s.integer(arc["branch"], f + ".branch", 0, 1 << 20);
-    const std::string kind = s.one_of(arc["kind"], f + ".kind", kKinds);
+    const ConstraintKind kind = s.name<ConstraintKind>(arc["kind"], f + ".kind");
     const json& cons = s.array(arc["constraints"], f + ".constraints");
-    const bool singular = kind == "singular";
+    const bool singular = kind == ConstraintKind::singular;
     const std::size_t lead = cons.size();
     if (singular ? lead != 1 : n == 6 ? lead != 1 : (lead < 1 || lead > std::size_t(n - 5)))
       s.fail(f + ".constraints", std::to_string(lead) + " constraints, expected " +
@@ -201,11 +208,11 @@ void check_report_schema(const json& j) {
     s.text(arc["start"], f + ".start");
     s.array(arc["stop"], f + ".stop");
     if (arc["stop"].size() != 2) s.fail(f + ".stop", "must be [forward, backward]");
-    s.text(arc["stop"][0], f + ".stop[0]");
-    s.text(arc["stop"][1], f + ".stop[1]");
+    s.stop(arc["stop"][0], f + ".stop[0]", n);
+    s.stop(arc["stop"][1], f + ".stop[1]", n);
     s.boolean(arc["closed"], f + ".closed");
     refs(arc["end_points"], f + ".end_points", 2);
-    if (arc.contains("border")) s.one_of(arc["border"], f + ".border", {"outer", "interior", "mixed", "outside", "none"});
+    if (arc.contains("border")) s.name<BorderRole>(arc["border"], f + ".border");
   }
 
   const json& eps = j["end_points"];
@@ -252,13 +259,13 @@ void check_report_schema(const json& j) {
       s.fields(probes[p], g, {"arc", "direction", "s", "H_over_T2", "stop"});
       const long arc = s.integer(probes[p]["arc"], g + ".arc", 0, 1L << 30);
       if (arc != cr["arcs"][0].get<long>() && arc != cr["arcs"][1].get<long>()) s.fail(g + ".arc", "is not one of the crossing's arcs");
-      s.one_of(probes[p]["direction"], g + ".direction", {"x+", "x-", "y+", "y-"});
+      s.name<Direction>(probes[p]["direction"], g + ".direction");
       const json& sv = s.array(probes[p]["s"], g + ".s");
       s.numbers(sv, g + ".s", sv.size(), 0.0, kMaxCoordinate);
       const json& H = s.array(probes[p]["H_over_T2"], g + ".H_over_T2");
       if (H.size() != sv.size()) s.fail(g + ".H_over_T2", "one row per entry of 's'");
       for (std::size_t k = 0; k < H.size(); ++k) s.numbers(H[k], Schema::item(g + ".H_over_T2", k), std::size_t(n), 0.0, 1e300, true);
-      s.one_of(probes[p]["stop"], g + ".stop", {"singular", "outside", "range", "steps"});
+      s.name<ProbeStop>(probes[p]["stop"], g + ".stop");
     }
   }
 

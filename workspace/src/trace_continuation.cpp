@@ -5,12 +5,12 @@
 namespace catena::workspace::tracer6 {
 
 int Tracer::find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const {
-  const std::string k1 = cons_[c1].lead.kind + std::to_string(cons_[c1].lead.cable);
-  const std::string k2 = cons_[c2].lead.kind + std::to_string(cons_[c2].lead.cable);
+  const std::string k1 = to_string(cons_[c1].lead.kind) + std::to_string(cons_[c1].lead.cable);
+  const std::string k2 = to_string(cons_[c2].lead.kind) + std::to_string(cons_[c2].lead.cable);
   for (const EndPoint& e : rep_.end_points) {
     if (e.leading.size() != 2) continue;
-    const std::string e1 = e.leading[0].kind + std::to_string(e.leading[0].cable);
-    const std::string e2 = e.leading[1].kind + std::to_string(e.leading[1].cable);
+    const std::string e1 = to_string(e.leading[0].kind) + std::to_string(e.leading[0].cable);
+    const std::string e2 = to_string(e.leading[1].kind) + std::to_string(e.leading[1].cable);
     if (!((e1 == k1 && e2 == k2) || (e1 == k2 && e2 == k1))) continue;
     if (std::hypot(e.x - x, e.y - y) < 1e-6 && q_distance(e.q, q) < 1e-5) return e.id;
   }
@@ -55,7 +55,7 @@ int Tracer::solve_end_point(int branch, int c_lead, int c_other, const double* q
 }
 
 template <class Fam>
-std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
+Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
                            int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
                            std::vector<Seed>* seeds) {
   constexpr int N = Fam::N;
@@ -112,7 +112,7 @@ std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axi
         std::copy(z.begin(), z.begin() + Q, q.begin());
         seeds->push_back({branch, here[0], here[1], q, axis, "arc " + std::to_string(arc_id), 0.0});
       }
-      return opt_.certified ? "singular" : "lost";
+      return {opt_.certified ? StopKind::singular : StopKind::lost};
     }
     const P2 next = pose(st.z, axis, p + st.eps);
     const auto sys_next = fam.make(axis, p + st.eps, z);
@@ -128,17 +128,17 @@ std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axi
           const EndPoint& ep = rep_.end_points[e];
           out.push_back(make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0));
           end_point = e;
-          return "end-point";
+          return {StopKind::end_point};
         }
       }
       out.push_back(make_vertex(pi[0], pi[1], zi.data(), N - 1, false, residual_of(sys_next, zi)));
-      return "bound";
+      return {StopKind::bound};
     }
-    if (!fx_positive(st.z.data())) return "bound";
+    if (!fx_positive(st.z.data())) return {StopKind::bound};
     // Closure: back at the first vertex, on the same IK solution.
     if (closes_loop(path, next, 0.75 * std::max(std::fabs(st.eps), 1e-3)) &&
         q_distance(std::vector<double>(st.z.begin(), st.z.begin() + Q), q_first) < 0.05) {
-      return "closed";  // the caller closes the polyline with the first vertex
+      return {StopKind::closed};  // the caller closes the polyline with the first vertex
     }
     out.push_back(make_vertex(next[0], next[1], st.z.data(), N - 1, st.certified, residual_of(sys_next, st.z)));
     path.push_back(next);
@@ -146,9 +146,9 @@ std::string Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axi
     z = st.z;
     p += st.eps;
     eps = opt_.certified ? next_step(st.eps, st.tests, opt_.step) : opt_.step;
-    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return "range";
+    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return {StopKind::range};
   }
-  return "steps";
+  return {StopKind::steps};
 }
 
 bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) const {
@@ -193,13 +193,13 @@ void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& 
   std::vector<Vertex> fwd, bwd;
   int e_f = -1, e_b = -1;
   arc.stop_forward = follow(fam, z0, axis, fixed, dir, arc.id, branch, {c}, fwd, e_f, &seeds_);
-  if (arc.stop_forward == "closed") {
+  if (arc.stop_forward.kind == StopKind::closed) {
     arc.closed = true;
-    arc.stop_backward = "closed";
+    arc.stop_backward = {StopKind::closed};
   } else if (both_ways) {
     arc.stop_backward = follow(fam, z0, axis, fixed, {-dir[0], -dir[1]}, arc.id, branch, {c}, bwd, e_b, &seeds_);
   } else {
-    arc.stop_backward = from_end_point >= 0 ? "end-point" : "start";
+    arc.stop_backward = {from_end_point >= 0 ? StopKind::end_point : StopKind::start};
     e_b = from_end_point;
   }
   std::reverse(bwd.begin(), bwd.end());
@@ -213,18 +213,18 @@ void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& 
     auto& arcs = rep_.end_points[from_end_point].arcs;
     if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
   }
-  say("continuation", "arc " + std::to_string(arc.id) + " " + arc.kind + " " + std::to_string(cons_[c].lead.cable) +
+  say("continuation", "arc " + std::to_string(arc.id) + " " + to_string(arc.kind) + " " + std::to_string(cons_[c].lead.cable) +
                           " (branch " + std::to_string(branch) + "): " + std::to_string(arc.vertices.size()) +
-                          " vertices, stops " + arc.stop_forward + " / " + arc.stop_backward);
+                          " vertices, stops " + to_string(arc.stop_forward) + " / " + to_string(arc.stop_backward));
   rep_.arcs.push_back(std::move(arc));
 }
 
 // The two families follow() is used with (continuation of arcs here, singular curves in
 // trace_singular.cpp).
-template std::string Tracer::follow<ArcFamily>(const ArcFamily&, std::array<double, ArcFamily::N>, int, double, P2,
+template Stop Tracer::follow<ArcFamily>(const ArcFamily&, std::array<double, ArcFamily::N>, int, double, P2,
                                                int, int, const std::set<int>&, std::vector<Vertex>&, int&,
                                                std::vector<Seed>*);
-template std::string Tracer::follow<SingularFamily>(const SingularFamily&, std::array<double, SingularFamily::N>, int,
+template Stop Tracer::follow<SingularFamily>(const SingularFamily&, std::array<double, SingularFamily::N>, int,
                                                     double, P2, int, int, const std::set<int>&,
                                                     std::vector<Vertex>&, int&, std::vector<Seed>*);
 

@@ -10,7 +10,7 @@ void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seed
     for (double sign : {1.0, -1.0}) {
       Probe pr;
       pr.arc = cr.arcs[side];
-      pr.direction = std::string(axis == 0 ? "x" : "y") + (sign > 0 ? "+" : "-");
+      pr.direction = axis == 0 ? (sign > 0 ? Direction::x_plus : Direction::x_minus) : (sign > 0 ? Direction::y_plus : Direction::y_minus);
       const double fixed = axis == 0 ? cr.y : cr.x;
       auto make = [&](double p) {
         Eigen::Vector3d C(0.0, 0.0, opt_.z);
@@ -32,7 +32,7 @@ void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seed
       double p = p0;
       Qv q = q0;
       record(0.0, q);
-      pr.stop = "range";
+      pr.stop = ProbeStop::range;
       // The probes are the data of a figure, not a proof: fixed 1 cm floating-point steps (halved
       // near a fold). Certified steps shrank towards step_min near the fold next to M and the
       // probes took 100 s on the T = 520 N slice.
@@ -42,24 +42,24 @@ void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seed
       so.eps_min = 1e-5;
       for (int it = 0; std::fabs(p - p0) < 3.0; ++it) {
         if (it == 1000) {
-          pr.stop = "steps";
+          pr.stop = ProbeStop::steps;
           break;
         }
         const auto dq = parameter_derivative(make, p, q);
         const StepResult<Q> st = continuation_step(make, p, q, dq, sign * eps, q_floor(0), so);
         tests_ += st.tests;
         if (!st.ok) {
-          pr.stop = "singular";
+          pr.stop = ProbeStop::singular;
           // The probes run past the border (H_j up to 2 T^2, any L0): a fold met outside the
           // workspace is figure data, not a singular point of the workspace, and seeds nothing.
           if (const std::string why = outside(q.data()); !why.empty()) {
-            rep_.notes.push_back("crossing " + std::to_string(cr.id) + " probe " + pr.direction + " on arc " +
+            rep_.notes.push_back("crossing " + std::to_string(cr.id) + " probe " + to_string(pr.direction) + " on arc " +
                                  std::to_string(cr.arcs[side]) + " met a fold outside the workspace (" + why +
                                  "): not a singular point of the slice, no singular curve traced from it");
             break;
           }
           seeds.push_back({cr.branches[side], axis == 0 ? p : fixed, axis == 0 ? fixed : p, q, axis,
-                           "crossing " + std::to_string(cr.id) + " probe " + pr.direction + " on arc " +
+                           "crossing " + std::to_string(cr.id) + " probe " + to_string(pr.direction) + " on arc " +
                                std::to_string(cr.arcs[side]), sign});
           break;
         }
@@ -67,7 +67,7 @@ void Tracer::probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seed
         p += st.eps;
         record(std::fabs(p - p0), q);
         if (*std::max_element(pr.H.back().begin(), pr.H.back().end()) > 2.0) {
-          pr.stop = "outside";
+          pr.stop = ProbeStop::outside;
           break;
         }
       }
@@ -80,7 +80,7 @@ void Tracer::crossings(std::vector<Seed>& seeds) {
     for (std::size_t b = a + 1; b < rep_.arcs.size(); ++b) {
       const Arc& A = rep_.arcs[a];
       const Arc& B = rep_.arcs[b];
-      if (A.kind == "singular" || B.kind == "singular") continue;
+      if (A.kind == ConstraintKind::singular || B.kind == ConstraintKind::singular) continue;
       Polyline pa, pb;
       for (const Vertex& v : A.vertices) pa.push_back({v.x, v.y});
       for (const Vertex& v : B.vertices) pb.push_back({v.x, v.y});

@@ -99,7 +99,7 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
         out.push_back({branch, c, z, axis, fixed, dir, cert && all_certified});
       } else {
         rep_.notes.push_back("extremal search " + dir + " on branch " + std::to_string(branch) +
-                             ": Newton did not land on the arc of " + cons_[c].lead.kind + " " +
+                             ": Newton did not land on the arc of " + to_string(cons_[c].lead.kind) + " " +
                              std::to_string(cons_[c].lead.cable));
       }
       return;

@@ -7,9 +7,9 @@ namespace catena::workspace::tracer6 {
 
 void Tracer::solve_fold_ends() {
   for (Arc& a : rep_.arcs) {
-    if (a.kind != "singular" || a.closed || a.vertices.size() < 2) continue;
+    if (a.kind != ConstraintKind::singular || a.closed || a.vertices.size() < 2) continue;
     for (bool back : {false, true}) {
-      if ((back ? a.stop_forward : a.stop_backward) != "bound") continue;
+      if ((back ? a.stop_forward : a.stop_backward).kind != StopKind::bound) continue;
       Vertex& v = back ? a.vertices.back() : a.vertices.front();
       // The constraint that stopped the curve: the one nearest its bound at the interpolated end.
       int c = -1;
@@ -32,7 +32,7 @@ void Tracer::solve_fold_ends() {
       no.damped = true;
       no.max_iterations = 60;
       if (!newton(sys, u, no).converged || std::hypot(u[2 * Q] - v.x, u[2 * Q + 1] - v.y) > 0.01) {
-        rep_.notes.push_back("singular curve " + std::to_string(a.id) + ": its end on " + cons_[c].lead.kind + " " +
+        rep_.notes.push_back("singular curve " + std::to_string(a.id) + ": its end on " + to_string(cons_[c].lead.kind) + " " +
                              std::to_string(cons_[c].lead.cable) + " was not solved; the regions use the interpolated end");
         continue;
       }
@@ -52,7 +52,7 @@ void Tracer::solve_fold_ends() {
 // vertex's residual with that c: the singular system, or at a fold end the fold-end system.
 void Tracer::normalise_kernels() {
   for (Arc& a : rep_.arcs) {
-    if (a.kind != "singular" || a.vertices.empty()) continue;
+    if (a.kind != ConstraintKind::singular || a.vertices.empty()) continue;
     const std::vector<double> mid = a.vertices[a.vertices.size() / 2].q;
     if (mid.size() != std::size_t(2 * Q)) continue;
     double s = 0.0;
@@ -111,7 +111,7 @@ void Tracer::record_fold_ends() {
     e.x = v.x;
     e.y = v.y;
     e.q = v.q;
-    e.leading = {{"singular", 0}, cons_[fe.constraint].lead};
+    e.leading = {{ConstraintKind::singular, 0}, cons_[fe.constraint].lead};
     e.arcs = {a.id};
     e.used_as_start = false;
     rep_.end_points.push_back(e);

@@ -11,7 +11,7 @@ void Tracer::regions() {
   // Newton on the arc's system, to chords of 2 mm. Figure geometry, not certified.
   std::vector<P2> fold_pts;
   for (const Arc& a : rep_.arcs)
-    if (a.kind == "singular")
+    if (a.kind == ConstraintKind::singular)
       for (const Vertex& v : a.vertices) fold_pts.push_back({v.x, v.y});
   auto near_fold = [&](const P2& p0, const P2& p1) {
     for (const P2& f : fold_pts)
@@ -59,8 +59,8 @@ void Tracer::regions() {
       const P2 t = unit_tangent(a0, b0);
       b0 = {b0[0] + 1e-3 * t[0], b0[1] + 1e-3 * t[1]};
     };
-    if (a.stop_forward == "bound") extend(true);
-    if (a.stop_backward == "bound") extend(false);
+    if (a.stop_forward.kind == StopKind::bound) extend(true);
+    if (a.stop_backward.kind == StopKind::bound) extend(false);
     in.curves.push_back(p);
     in.q.push_back(qs);
     in.curve_arc.push_back(a.id);
@@ -81,7 +81,7 @@ void Tracer::regions() {
       }
     }
     if (best_c < 0) {
-      rep_.notes.push_back("singular curve " + std::to_string(fe.arc) + ": no arc of " + cons_[fe.constraint].lead.kind +
+      rep_.notes.push_back("singular curve " + std::to_string(fe.arc) + ": no arc of " + to_string(cons_[fe.constraint].lead.kind) +
                            " " + std::to_string(cons_[fe.constraint].lead.cable) + " passes through its end");
       continue;
     }

@@ -29,13 +29,13 @@ struct Constraint {
 inline std::vector<Constraint> border_constraints(const TraceOptions& opt, int n) {
   std::vector<Constraint> cons;
   for (int j = 0; j < n; ++j)
-    cons.push_back({{"tension", j + 1}, {opt.exact_tension ? LimitKind::tension_a : LimitKind::tension_b, j, opt.T}, 1.0});
+    cons.push_back({{ConstraintKind::tension, j + 1}, {opt.exact_tension ? LimitKind::tension_a : LimitKind::tension_b, j, opt.T}, 1.0});
   if (opt.ideal)
-    for (int j = 0; j < n; ++j) cons.push_back({{"slack", j + 1}, {LimitKind::tension_b, j, kSlackTension}, -1.0});
+    for (int j = 0; j < n; ++j) cons.push_back({{ConstraintKind::slack, j + 1}, {LimitKind::tension_b, j, kSlackTension}, -1.0});
   if (std::isfinite(opt.L_max))
-    for (int j = 0; j < n; ++j) cons.push_back({{"length", j + 1}, {LimitKind::length, j, opt.L_max}, 1.0});
+    for (int j = 0; j < n; ++j) cons.push_back({{ConstraintKind::length, j + 1}, {LimitKind::length, j, opt.L_max}, 1.0});
   if (std::isfinite(opt.h_min))
-    for (int j = 0; j < n; ++j) cons.push_back({{"altitude", j + 1}, {LimitKind::altitude, j, opt.h_min}, -1.0});
+    for (int j = 0; j < n; ++j) cons.push_back({{ConstraintKind::altitude, j + 1}, {LimitKind::altitude, j, opt.h_min}, -1.0});
   return cons;
 }
 
@@ -69,8 +69,8 @@ inline void fill_header(Report& rep, const Robot& robot, const CdprModel& model,
   s.L_max = std::isfinite(opt.L_max) ? opt.L_max : 0.0;
   s.has_h = std::isfinite(opt.h_min);
   s.h = s.has_h ? opt.h_min : 0.0;
-  s.model = opt.ideal ? "ideal" : "sagging";
-  s.tension = opt.exact_tension ? "A" : "B";
+  s.model = opt.ideal ? CableModel::ideal : CableModel::sagging;
+  s.tension = opt.exact_tension ? TensionForm::A : TensionForm::B;
   s.certified = opt.certified;
   s.step = opt.step;
   for (const auto& a : model.A) rep.anchors.push_back({a.x(), a.y(), a.z()});

@@ -78,7 +78,7 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     // Already on a traced singular curve?
     bool known = false;
     for (const Arc& a : rep_.arcs) {
-      if (a.kind != "singular") continue;
+      if (a.kind != ConstraintKind::singular) continue;
       for (std::size_t k = 0; k + 1 < a.vertices.size() && !known; ++k)
         if (distance_to_segment(at, {a.vertices[k].x, a.vertices[k].y}, {a.vertices[k + 1].x, a.vertices[k + 1].y}) <
                 opt_.step && q_distance(a.vertices[k].q, sp.q) < 0.1)
@@ -88,8 +88,8 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     Arc arc;
     arc.id = int(rep_.arcs.size());
     arc.branch = s.branch;
-    arc.kind = "singular";
-    arc.leading = {{"singular", 0}};
+    arc.kind = ConstraintKind::singular;
+    arc.leading = {{ConstraintKind::singular, 0}};
     arc.start = "singular " + std::to_string(sp.id);
     arc_constraint_[arc.id] = -1;
     const Vertex v0 = make_vertex(at[0], at[1], z.data(), 2 * Q, false, residual_of(sys, z));
@@ -104,9 +104,9 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     std::vector<Vertex> fwd, bwd;
     int e1, e2;
     arc.stop_forward = follow(fam, z, s.axis, fixed, dir, arc.id, s.branch, {}, fwd, e1, nullptr);
-    if (arc.stop_forward == "closed") {
+    if (arc.stop_forward.kind == StopKind::closed) {
       arc.closed = true;
-      arc.stop_backward = "closed";
+      arc.stop_backward = {StopKind::closed};
     } else {
       arc.stop_backward = follow(fam, z, s.axis, fixed, {-dir[0], -dir[1]}, arc.id, s.branch, {}, bwd, e2, nullptr);
     }
@@ -116,7 +116,7 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
     if (arc.closed) arc.vertices.push_back(v0);
     say("singular", "curve " + std::to_string(arc.id) + " from " + s.source + ": " + std::to_string(arc.vertices.size()) +
-                        " vertices, stops " + arc.stop_forward + " / " + arc.stop_backward);
+                        " vertices, stops " + to_string(arc.stop_forward) + " / " + to_string(arc.stop_backward));
     rep_.arcs.push_back(std::move(arc));
   }
 }

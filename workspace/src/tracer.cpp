@@ -44,7 +44,7 @@ Report Tracer::run() {
   }
   {
     std::string lead;
-    for (const Extremal& e : extremal) lead += " " + e.dir + ":" + cons_[e.constraint].lead.kind + std::to_string(cons_[e.constraint].lead.cable);
+    for (const Extremal& e : extremal) lead += " " + e.dir + ":" + to_string(cons_[e.constraint].lead.kind) + std::to_string(cons_[e.constraint].lead.cable);
     say("extremal", std::to_string(extremal.size()) + " extremal poses:" + lead);
   }
   rep_.counts["extremal_poses"] = long(extremal.size());

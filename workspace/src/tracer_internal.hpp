@@ -187,7 +187,7 @@ class Tracer {
       const double scale = l.kind == LimitKind::tension_a || l.kind == LimitKind::tension_b ? l.value * l.value
                                                                                           : std::max(1.0, std::fabs(l.value));
       if (violation(c, q) > 1e-9 * scale)
-        return cons_[c].lead.kind + " " + std::to_string(cons_[c].lead.cable) + " beyond its bound";
+        return to_string(cons_[c].lead.kind) + " " + std::to_string(cons_[c].lead.cable) + " beyond its bound";
     }
     return "";
   }
@@ -213,7 +213,7 @@ class Tracer {
   int solve_end_point(int branch, int c_lead, int c_other, const double* q_guess, double x, double y, int arc);
   int find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const;
   template <class Fam>
-  std::string follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
+  Stop follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
                      int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
                      std::vector<Seed>* seeds);
   void trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z, int axis, double fixed,

@@ -9,7 +9,7 @@
 //     found in one report only, areas (per branch and of the union) and counts.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -38,6 +38,5 @@ struct Comparison {
 double polyline_hausdorff(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b);
 
 Comparison compare_reports(const workspace::Report& a, const workspace::Report& b);
-nlohmann::json to_json(const Comparison& c);
 
 }  // namespace catena::verify

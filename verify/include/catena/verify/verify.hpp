@@ -54,7 +54,6 @@
 #include <functional>
 #include <map>
 #include <ostream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -140,9 +139,6 @@ CdprModel model_for_report(const workspace::Report& report, const Robot& robot);
 Robot robot_for_report(const workspace::Report& report, const VerifyOptions& options);
 
 VerificationResult verify_report(const workspace::Report& report, const VerifyOptions& options = {});
-
-// {"summary": {"items", "certified", "not_certified", "by_kind", ...}, "items": [...]}
-nlohmann::json to_json(const VerificationResult& r);
 
 // The per-scalar and per-cable-count implementations (verify_interval.cpp, verify_mpfr.cpp: 6
 // cables; verify_interval_8.cpp, verify_mpfr_8.cpp: 8 cables).

@@ -5,9 +5,10 @@
 
 #include <array>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "catena/workspace/names.hpp"
 
 namespace catena::workspace {
 
@@ -20,17 +21,16 @@ struct Slice {
   double L_max = 0.0;      // 0: no limit on the unstrained lengths
   double h = 0.0;          // lowest admissible cable altitude, when has_h
   bool has_h = false;
-  std::string model = "sagging";   // sagging | ideal
-  std::string tension = "B";       // B: the paper's H_j = Fx^2 + Fz^2; A: the exact upper-end tension
+  CableModel model = CableModel::sagging;
+  TensionForm tension = TensionForm::B;
   bool certified = true;           // false for --float: nothing below is proven
   double step = 0.0;               // the fixed step of --float, the initial step otherwise
 };
 
-// One constraint at its bound on a border arc: H_j = T^2 (tension), L0_j = L_max (length), the
-// lowest point of cable j at h (altitude), or the IK Jacobian singular (singular, cable 0).
+// One constraint at its bound on a border arc.
 struct Leading {
-  std::string kind;  // tension | length | altitude | singular
-  int cable = 0;     // 1..n, 0 for singular
+  ConstraintKind kind = ConstraintKind::tension;
+  int cable = 0;  // 1..n, 0 for singular
 };
 
 // A point of an arc with the IK unknowns there (q[3i] = Fx_i, q[3i+1] = Fz_i, q[3i+2] = L0_i,
@@ -50,16 +50,15 @@ struct Vertex {
 struct Arc {
   int id = 0;
   int branch = 0;  // index of the IK solution at the start pose this arc descends from
-  std::string kind;              // kind of the first leading constraint
+  ConstraintKind kind = ConstraintKind::tension;  // kind of the first leading constraint
   std::vector<Leading> leading;  // usually one
   std::vector<Vertex> vertices;
   std::string start;   // how it started: extremal x+ | x- | y+ | y- | end-point N | singular N
-  std::string stop_forward, stop_backward;  // end-point | closed | singular | lost | bound | steps
+  Stop stop_forward, stop_backward;
   bool closed = false;
   std::vector<int> end_points;  // ids of end-points at its two ends (when any)
-  // n > 6: outer (on the border of the workspace) | interior (both sides inside) | mixed |
-  // outside; empty when not classified (6 cables). Optional in the JSON.
-  std::string border;
+  // n > 6: outer (on the border of the workspace), interior (both sides inside), mixed, outside.
+  BorderRole border = BorderRole::unclassified;
   std::vector<int> cables() const;
 };
 
@@ -78,10 +77,10 @@ struct EndPoint {
 // H_j along one axis direction from a crossing, on one of the two branches (Fig. 3).
 struct Probe {
   int arc = 0;
-  std::string direction;  // x+ | x- | y+ | y-
+  Direction direction = Direction::x_plus;
   std::vector<double> s;  // distance from the crossing
   std::vector<std::vector<double>> H;  // H[k][j]: H_j / T^2 at s[k]
-  std::string stop;       // singular | outside | range
+  ProbeStop stop = ProbeStop::steps;
 };
 
 // Where two arcs on different branches cross (the point M of the paper).
@@ -129,27 +128,6 @@ struct Report {
   std::map<std::string, long> counts;
   std::vector<std::string> notes;  // what was approximated, undecided or not done
 };
-
-void to_json(nlohmann::json& j, const Slice& v);
-void from_json(const nlohmann::json& j, Slice& v);
-void to_json(nlohmann::json& j, const Leading& v);
-void from_json(const nlohmann::json& j, Leading& v);
-void to_json(nlohmann::json& j, const Vertex& v);
-void from_json(const nlohmann::json& j, Vertex& v);
-void to_json(nlohmann::json& j, const Arc& v);
-void from_json(const nlohmann::json& j, Arc& v);
-void to_json(nlohmann::json& j, const EndPoint& v);
-void from_json(const nlohmann::json& j, EndPoint& v);
-void to_json(nlohmann::json& j, const Probe& v);
-void from_json(const nlohmann::json& j, Probe& v);
-void to_json(nlohmann::json& j, const Crossing& v);
-void from_json(const nlohmann::json& j, Crossing& v);
-void to_json(nlohmann::json& j, const SingularPoint& v);
-void from_json(const nlohmann::json& j, SingularPoint& v);
-void to_json(nlohmann::json& j, const Region& v);
-void from_json(const nlohmann::json& j, Region& v);
-void to_json(nlohmann::json& j, const Report& v);
-void from_json(const nlohmann::json& j, Report& v);
 
 // The report as JSON text (schema "catena-workspace-report/1"). Throws std::runtime_error with a
 // one-line message naming the field when the JSON does not follow the schema.
