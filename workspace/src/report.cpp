@@ -33,7 +33,6 @@ void from_json(const json& j, Region& v);
 void to_json(json& j, const Report& v);
 void from_json(const json& j, Report& v);
 
-
 namespace {
 
 constexpr const char* kSchema = "catena-workspace-report/1";
@@ -68,7 +67,6 @@ E get_name(const json& j, const std::string& what, const std::string& where = ""
 }
 
 }  // namespace
-
 
 std::vector<int> Arc::cables() const {
   std::vector<int> c;
