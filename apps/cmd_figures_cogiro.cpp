@@ -16,6 +16,7 @@
 #include <fstream>
 
 #include "catena/robots/ik.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "command.hpp"

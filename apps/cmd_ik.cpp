@@ -19,6 +19,7 @@
 #include "catena/robots/ik_enumeration.hpp"
 #include "catena/robots/request.hpp"
 #include "catena/robots/model.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/robot.hpp"
 #include "catena/robots/robot_checks.hpp"

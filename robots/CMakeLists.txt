@@ -2,6 +2,7 @@
 add_library(catena_robots STATIC
   src/robot.cpp
   src/json_input.cpp
+  src/ideal.cpp
   src/ik.cpp
   src/minmax.cpp
   src/redundant.cpp

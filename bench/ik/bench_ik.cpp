@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "catena/robots/ik.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/kinsol.hpp"

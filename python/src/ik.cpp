@@ -10,6 +10,7 @@
 #include "catena/robots/ik.hpp"
 #include "catena/robots/ik_enumeration.hpp"
 #include "catena/robots/model.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/request.hpp"
 #include "common.hpp"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/kinsol.hpp"
@@ -25,21 +26,10 @@ std::string pose_text(const Eigen::Vector3d& C) {
   throw PoseOutsideWorkspace(pose_text(C) + " is outside the workspace: " + why);
 }
 
-// Straight cables with tensions t: (Fx, Fz) = t (d, h)/L along B - A, L0 = L. A slack or
-// pushing ideal cable starts with a small positive tension: the sagging model needs Fx > 0.
-std::vector<double> q_from_tensions(const CdprModel& m, const Eigen::Vector3d& C,
-                                    Eigen::VectorXd t) {
-  std::vector<double> q(3 * m.n());
-  const double t_min = 1e-2 * m.weight() / m.n();
-  for (int i = 0; i < m.n(); ++i) {
-    t(i) = std::max(t(i), t_min);
-    const Eigen::Vector3d D = C + m.r[i] - m.A[i];
-    const double d = D.head<2>().norm(), L = D.norm();
-    q[3 * i] = t(i) * d / L;
-    q[3 * i + 1] = t(i) * D.z() / L;
-    q[3 * i + 2] = L;
-  }
-  return q;
+// Straight cables with tensions t. A slack or pushing ideal cable starts with a small positive
+// tension: the sagging model needs Fx > 0.
+std::vector<double> q_from_tensions(const CdprModel& m, const Eigen::Vector3d& C, const Eigen::VectorXd& t) {
+  return ideal_q(m, C, t.cwiseMax(1e-2 * m.weight() / m.n()));
 }
 
 template <int n>
@@ -189,10 +179,9 @@ IkSolution dispatch(const CdprModel& m, const Eigen::Vector3d& C, const std::vec
   if (!C.allFinite()) outside(C, "not a finite position");
   switch (m.n()) {
     case 6: return solve_n<6>(m, C, q0, opt);
-    case 7: return solve_n<7>(m, C, q0, opt);
     case 8: return solve_n<8>(m, C, q0, opt);
     default:
-      throw std::invalid_argument("the floating-point IK supports 6 to 8 cables, not " +
+      throw std::invalid_argument("the floating-point IK supports 6 or 8 cables, not " +
                                   std::to_string(m.n()));
   }
 }
@@ -202,12 +191,9 @@ IkSolution dispatch(const CdprModel& m, const Eigen::Vector3d& C, const std::vec
 std::vector<double> ideal_ik(const CdprModel& m, const Eigen::Vector3d& C) {
   Eigen::VectorXd t;
   if (m.n() == 6) {
-    Eigen::Matrix<double, 6, 1> rhs;
-    rhs << -m.f_ext, -m.m_ext;
-    const Eigen::MatrixXd W = ideal_wrench_matrix(m, C);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(W);
-    if (!lu.isInvertible()) outside(C, "the ideal-cable wrench matrix is singular");
-    t = lu.solve(rhs);
+    const auto t6 = ideal_tensions(m, C);
+    if (!t6) outside(C, "the ideal-cable wrench matrix is singular");
+    t = *t6;
   } else {
     const IdealMargin im = ideal_margin(m, C);
     if (!im.ok) outside(C, im.status);

@@ -1,6 +1,5 @@
-// More than 6 cables: the tension margin (Ipopt over the IK variety), its KKT multipliers,
-// the ideal-cable LP, the IK with n - 6 fixed unstrained lengths and the certified particular
-// solution (redundant.hpp).
+// More than 6 cables: the tension margin (Ipopt over the IK variety), its KKT multipliers, the IK
+// with n - 6 fixed unstrained lengths and the certified particular solution (redundant.hpp).
 #include "catena/robots/redundant.hpp"
 
 #include <Eigen/Dense>
@@ -9,6 +8,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/ik.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/box.hpp"
@@ -44,16 +44,7 @@ std::vector<double> margin_start(const CdprModel& m, const Eigen::Vector3d& C) {
   Eigen::Matrix<double, 6, 1> rhs;
   rhs << -m.f_ext, -m.m_ext;
   const Eigen::VectorXd t = W.completeOrthogonalDecomposition().solve(rhs);
-  std::vector<double> q(3 * m.n());
-  for (int i = 0; i < m.n(); ++i) {
-    const double ti = std::max(t(i), 0.05 * m.weight() / m.n());
-    const Eigen::Vector3d D = C + m.r[i] - m.A[i];
-    const double d = D.head<2>().norm(), L = D.norm();
-    q[3 * i] = ti * d / L;
-    q[3 * i + 1] = ti * D.z() / L;
-    q[3 * i + 2] = L;
-  }
-  return q;
+  return ideal_q(m, C, t.cwiseMax(0.05 * m.weight() / m.n()));
 }
 
 template <int n>
@@ -400,24 +391,13 @@ ParticularIk particular_n(const CdprModel& m, const Eigen::Vector3d& C, const st
 template <class R, class F>
 R dispatch(const CdprModel& m, const char* what, F&& f) {
   switch (m.n()) {
-    case 7: return f(std::integral_constant<int, 7>{});
     case 8: return f(std::integral_constant<int, 8>{});
     default:
-      throw std::invalid_argument(std::string(what) + " supports 7 or 8 cables, not " + std::to_string(m.n()));
+      throw std::invalid_argument(std::string(what) + " supports 8 cables, not " + std::to_string(m.n()));
   }
 }
 
 }  // namespace
-
-Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& m, const Eigen::Vector3d& C) {
-  Eigen::MatrixXd W(6, m.n());
-  for (int i = 0; i < m.n(); ++i) {
-    const Eigen::Vector3d e = (m.A[i] - (C + m.r[i])).normalized();
-    W.block<3, 1>(0, i) = e;
-    W.block<3, 1>(3, i) = m.r[i].cross(e);
-  }
-  return W;
-}
 
 TensionMargin tension_margin(const CdprModel& model, const Eigen::Vector3d& C, const TensionMarginOptions& opt) {
   if (!C.allFinite()) throw std::invalid_argument("tension_margin: not a finite position");
@@ -455,76 +435,6 @@ bool solve_ik_fixed_l0(const CdprModel& model, const Eigen::Vector3d& C, const s
 
 ParticularIk certified_particular_ik(const CdprModel& model, const Eigen::Vector3d& C, const std::vector<double>& q) {
   return dispatch<ParticularIk>(model, "certified_particular_ik", [&](auto nc) { return particular_n<nc()>(model, C, q); });
-}
-
-// min tau s.t. W t = -(f, m) / (m g), 0 <= t_i <= tau, in platform weights; Ipopt as an LP.
-IdealMargin ideal_margin(const CdprModel& m, const Eigen::Vector3d& C) {
-  IdealMargin out;
-  if (!C.allFinite()) {
-    out.status = "not a finite position";
-    return out;
-  }
-  const int n = m.n();
-  const Eigen::MatrixXd W = ideal_wrench_matrix(m, C);
-  Eigen::Matrix<double, 6, 1> rhs;
-  rhs << -m.f_ext, -m.m_ext;
-  const double scale = m.weight();
-  rhs /= scale;
-  detail::MinMaxProblem p;
-  p.nz = n + 1;
-  p.ng = 6 + n;
-  p.linear = true;
-  p.tolerance = 1e-12;
-  p.z_lo.assign(n + 1, 0.0);
-  p.z_hi.assign(n + 1, 1e19);
-  p.g_lo.assign(p.ng, 0.0);
-  p.g_hi.assign(p.ng, 0.0);
-  for (int i = 0; i < n; ++i) p.g_lo[6 + i] = -1e19;  // t_i - tau <= 0
-  p.g = [&](const double* z, double* g) {
-    Eigen::Map<const Eigen::VectorXd> t(z, n);
-    const Eigen::VectorXd wt = W * t - rhs;
-    for (int k = 0; k < 6; ++k) g[k] = wt(k);
-    for (int i = 0; i < n; ++i) g[6 + i] = z[i] - z[n];
-  };
-  p.jac = [&](const double*, double* J) {
-    std::fill(J, J + p.ng * p.nz, 0.0);
-    for (int k = 0; k < 6; ++k)
-      for (int i = 0; i < n; ++i) J[k * p.nz + i] = W(k, i);
-    for (int i = 0; i < n; ++i) {
-      J[(6 + i) * p.nz + i] = 1.0;
-      J[(6 + i) * p.nz + n] = -1.0;
-    }
-  };
-  const Eigen::VectorXd t0 = W.completeOrthogonalDecomposition().solve(rhs);
-  std::vector<double> z0(n + 1);
-  for (int i = 0; i < n; ++i) z0[i] = std::max(std::fabs(t0(i)), 1e-3);
-  z0[n] = *std::max_element(z0.begin(), z0.begin() + n);
-  const detail::MinMaxResult r = detail::solve_minmax(p, z0);
-  if (!r.ok) {
-    out.status = "no ideal-cable tensions balance the platform (" + r.status + ")";
-    return out;
-  }
-  // The LP residual must be small: Ipopt's acceptable points can be infeasible LPs' limits.
-  // A residual at Ipopt's tolerance is removed by the least-norm correction.
-  Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(r.z.data(), n);
-  if ((W * t - rhs).lpNorm<Eigen::Infinity>() <= 1e-6) t += W.completeOrthogonalDecomposition().solve(rhs - W * t);
-  if ((W * t - rhs).lpNorm<Eigen::Infinity>() > 1e-10) {
-    out.status = "no ideal-cable tensions balance the platform (infeasible wrench equation, residual " +
-                 std::to_string((W * t - rhs).lpNorm<Eigen::Infinity>()) + ", " + r.status + ")";
-    return out;
-  }
-  out.ok = true;
-  out.status = "solved";
-  out.tension.resize(n);
-  for (int i = 0; i < n; ++i) {
-    out.tension[i] = std::max(0.0, t(i)) * scale;
-    out.margin = std::max(out.margin, out.tension[i]);
-  }
-  for (int i = 0; i < n; ++i) {
-    if (out.tension[i] >= (1.0 - 1e-6) * out.margin) out.active.push_back(i);
-    if (out.tension[i] <= 1e-6 * out.margin) out.slack.push_back(i);
-  }
-  return out;
 }
 
 }  // namespace catena

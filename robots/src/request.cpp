@@ -46,8 +46,8 @@ std::vector<double> parse_pose(const std::string& text) {
 }
 
 void check_ik_pose(const Robot& robot, const Eigen::Vector3d& C, const Eigen::Vector3d& rpy) {
-  if (robot.n() > 8)
-    throw std::invalid_argument(robot.name + ": ik handles robots of 6 to 8 cables, this one has " +
+  if (robot.n() != 6 && robot.n() != 8)
+    throw std::invalid_argument(robot.name + ": ik handles robots of 6 or 8 cables, this one has " +
                                 std::to_string(robot.n()));
   if (!(rpy.lpNorm<Eigen::Infinity>() <= 2.0 * M_PI))
     throw std::invalid_argument("--pose: angles must lie in [-360, 360] degrees");

@@ -142,7 +142,7 @@ TEST(CliInput, DegenerateGeometryIsRefused) {
   EXPECT_FALSE(fs::exists(s / "r.json"));
 }
 
-// Robots the commands do not handle: 7 cables (trace), 12 and a million (ik).
+// Robots the commands do not handle: 7 cables (trace, ik), 12 and a million (ik).
 TEST(CliInput, UnsupportedCableCountsAreRefused) {
   const Scratch s;
   const auto with_cables = [&](int n, const std::string& name) {
@@ -163,7 +163,8 @@ TEST(CliInput, UnsupportedCableCountsAreRefused) {
   };
   expect_input_error(catena("trace " + with_cables(7, "r7.json") + " -o " + (s / "r.json").string()),
                      "the tracer handles robots of 6 or 8 cables");
-  expect_input_error(catena("ik " + with_cables(12, "r12.json") + " --pose 2,8,2"), "ik handles robots of 6 to 8 cables");
+  expect_input_error(catena("ik " + with_cables(7, "r7.json") + " --pose 2,8,2"), "ik handles robots of 6 or 8 cables");
+  expect_input_error(catena("ik " + with_cables(12, "r12.json") + " --pose 2,8,2"), "ik handles robots of 6 or 8 cables");
   {
     std::string A, b;
     for (int i = 0; i < 1000000; ++i) {

@@ -10,6 +10,7 @@
 #include "catena/interval/jacobian.hpp"
 #include "catena/interval/mpfr_interval.hpp"
 #include "catena/robots/ik.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/krawczyk.hpp"

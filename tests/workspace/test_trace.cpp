@@ -10,6 +10,7 @@
 #include <set>
 
 #include "catena/interval/jacobian.hpp"
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/compare.hpp"
@@ -80,7 +81,7 @@ TEST(Trace, IdealCablesAgreeWithPointwiseClassification) {
   for (double x = -2.0; x <= 8.0; x += h)
     for (double y = 0.0; y <= 14.0; y += h) {
       if (distance_to_border(rep, {x, y}) < h) continue;
-      const auto tau = ideal_tensions(m, x, y, o.z);
+      const auto tau = catena::ideal_tensions(m, Eigen::Vector3d(x, y, o.z));
       ASSERT_TRUE(tau);
       bool inside = true;
       for (int i = 0; i < 6; ++i) inside = inside && (*tau)(i) >= 1.0 && (*tau)(i) <= o.T;  // slack bound 1 N

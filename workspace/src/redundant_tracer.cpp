@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/ik.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
@@ -295,83 +296,6 @@ double q_distance(const std::vector<double>& a, const std::vector<double>& b, in
   return d;
 }
 
-// The equilibrium of straight cables: columns (e_i, r_i x e_i), e_i the unit vector B_i -> A_i.
-Eigen::MatrixXd ideal_wrench(const CdprModel& m, const Eigen::Vector3d& C, std::vector<double>& length) {
-  const int n = m.n();
-  Eigen::MatrixXd W(6, n);
-  length.resize(n);
-  for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d e = m.A[i] - (C + m.r[i]);
-    length[i] = e.norm();
-    e /= length[i];
-    W.block<3, 1>(0, i) = e;
-    W.block<3, 1>(3, i) = m.r[i].cross(e);
-  }
-  return W;
-}
-
-// For ideal cables the IK variety at a pose is the polygon of tensions t = t0 + N alpha in
-// [t_lo, t_hi]^n: the start is its most central point (largest distance to every bound), found
-// by a shrinking grid over alpha (two dimensions for n = 8). Empty when no tension is inside.
-std::optional<std::vector<double>> central_ideal_q(const CdprModel& m, const Eigen::Vector3d& C, double t_lo, double t_hi) {
-  const int n = m.n();
-  std::vector<double> L;
-  const Eigen::MatrixXd W = ideal_wrench(m, C, L);
-  Eigen::Matrix<double, 6, 1> rhs;
-  rhs << -m.f_ext, -m.m_ext;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(W);
-  if (lu.rank() < 6) return std::nullopt;
-  const Eigen::VectorXd t0 = W.completeOrthogonalDecomposition().solve(rhs);
-  const Eigen::MatrixXd Nk = lu.kernel();
-  const int d = int(Nk.cols());
-  auto score = [&](const Eigen::VectorXd& al) {
-    const Eigen::VectorXd t = t0 + Nk * al;
-    double s = INFINITY;
-    for (int i = 0; i < n; ++i) s = std::min({s, t(i) - t_lo, t_hi - t(i)});
-    return s;
-  };
-  Eigen::VectorXd best = Eigen::VectorXd::Zero(d);
-  double best_s = score(best);
-  double h = 4.0 * t_hi / std::max(1.0, Nk.cwiseAbs().maxCoeff());
-  for (int round = 0; round < 40; ++round) {
-    bool improved = false;
-    for (int k = 0; k < d; ++k)
-      for (double s : {1.0, -1.0}) {
-        Eigen::VectorXd al = best;
-        al(k) += s * h;
-        const double v = score(al);
-        if (v > best_s) {
-          best_s = v;
-          best = al;
-          improved = true;
-        }
-      }
-    for (int k = 0; d == 2 && k < 4; ++k) {  // diagonals: the max-min is a kink along edges
-      Eigen::VectorXd al = best;
-      al(0) += (k & 1 ? 1.0 : -1.0) * h;
-      al(1) += (k & 2 ? 1.0 : -1.0) * h;
-      const double v = score(al);
-      if (v > best_s) {
-        best_s = v;
-        best = al;
-        improved = true;
-      }
-    }
-    if (!improved) h *= 0.5;
-  }
-  if (!(best_s > 0.0)) return std::nullopt;
-  const Eigen::VectorXd t = t0 + Nk * best;
-  std::vector<double> q(3 * n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d D = C + m.r[i] - m.A[i];
-    const double dxy = std::hypot(D.x(), D.y());
-    q[3 * i] = t(i) * dxy / L[i];
-    q[3 * i + 1] = t(i) * D.z() / L[i];
-    q[3 * i + 2] = L[i];
-  }
-  return q;
-}
-
 template <int n>
 typename RedundantTracer<n>::Qv RedundantTracer<n>::start_solution() {
   const Eigen::Vector3d C(opt_.start_x, opt_.start_y, opt_.z);
@@ -380,12 +304,12 @@ typename RedundantTracer<n>::Qv RedundantTracer<n>::start_solution() {
   os << "start pose (" << opt_.start_x << ", " << opt_.start_y << ", " << opt_.z << ") is outside the workspace";
   std::vector<double> q;
   if (opt_.ideal) {
-    const auto c = central_ideal_q(model_, C, kSlackTension, opt_.T);
-    if (!c) {
+    const auto t = central_ideal_tensions(model_, C, kSlackTension, opt_.T);
+    if (!t) {
       os << ": no ideal-cable tensions in [" << kSlackTension << ", " << opt_.T << "] N balance the platform";
       throw std::invalid_argument(os.str());
     }
-    q = *c;
+    q = ideal_q(model_, C, *t);
     rep_.notes.push_back("ideal cables: the start is the most central tension distribution at the start pose");
   } else {
     IkSolution s;

@@ -14,7 +14,7 @@
 //   describe_ik(model, C, q)      the per-cable report and the residuals of a given q.
 // A pose with no IK solution (no convergence, or a cable that would have to push, Fx <= 0)
 // throws PoseOutsideWorkspace: "pose (x,y,z) is outside the workspace: <why>".
-// Supported cable counts: 6, 7, 8.
+// Supported cable counts: 6 and 8.
 #pragma once
 
 #include <Eigen/Core>

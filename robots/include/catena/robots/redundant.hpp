@@ -22,10 +22,6 @@
 //                     The pose may be a point or an interval box. This is a local, first-order
 //                     condition: lambda > 0 says the margin restricted to this sheet of the
 //                     variety has a KKT point at T there; another sheet may still do better.
-//   ideal_margin(model, C)   the ideal-cable model: the linear program min tau s.t. W tau = -w,
-//                     0 <= tau_i <= tau, with W the unit wrenches of straight cables from B_i to
-//                     A_i, in platform weights (solved by Ipopt as an LP, interior point,
-//                     tol 1e-12; the active and slack sets are read from the tensions).
 //   solve_ik_fixed_l0(model, C, fixed, L0, q0)
 //                     Newton on IkFixedSystem<n, n - 6> from q0 (the fixed entries of q0 are
 //                     overwritten): the IK with n - 6 unstrained lengths fixed, square.
@@ -35,7 +31,7 @@
 //                     solution q, refine by Newton and certify the square system by Krawczyk
 //                     (solvers/krawczyk.hpp verify_root, outward-rounded Interval). The first
 //                     certified set is returned; `tried` counts the sets tested.
-// Supported cable counts: 7 and 8 (the square systems are instantiated for k = n - 6).
+// Supported cable count: 8 (the square systems are instantiated for k = n - 6 = 2).
 // Cables are 0-based here, 1-based in what a user sees.
 #pragma once
 
@@ -107,20 +103,6 @@ CertifiedMultipliers certified_minmax_multipliers(const CdprModel& model, const 
                                                   const std::vector<Interval>& qbox,
                                                   const std::vector<int>& active,
                                                   LimitKind kind = LimitKind::tension_b);
-
-struct IdealMargin {
-  bool ok = false;
-  std::string status;
-  double margin = 0.0;           // min over tensions balancing the wrench of max_i tau_i [N]
-  std::vector<double> tension;   // the argmin tau [N]
-  std::vector<int> active;       // cables with tau_i = margin (within 1e-6 relative)
-  std::vector<int> slack;        // cables with tau_i = 0 (within 1e-6 of the margin)
-};
-
-IdealMargin ideal_margin(const CdprModel& model, const Eigen::Vector3d& C);
-
-// 6 x n: column i is the wrench [e_i; r_i x e_i] of a unit ideal tension, e_i = (A_i - B_i)/|.|.
-Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& model, const Eigen::Vector3d& C);
 
 // q0: 3n; returns false (q untouched) when Newton does not reach |f|_inf <= 1e-10.
 bool solve_ik_fixed_l0(const CdprModel& model, const Eigen::Vector3d& C, const std::vector<int>& fixed,

@@ -8,7 +8,7 @@
 //   parse_pose(text)         "x,y,z" or "x,y,z,roll,pitch,yaw" (metres, degrees), every number
 //                            finite: 3 or 6 numbers.
 //   check_ik_pose(robot, C, rpy)
-//                            a robot of 6 to 8 cables, angles within 360 degrees, a pose the
+//                            a robot of 6 or 8 cables, angles within 360 degrees, a pose the
 //                            robot can hold (robot_checks.hpp pose_problem).
 //   tension_limit(robot, T)  T when given (robot_checks.hpp tension_limit_problem), else the robot file's.
 //   check_enumeration(robot, model, opt)

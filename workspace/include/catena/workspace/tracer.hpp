@@ -51,15 +51,8 @@ struct TraceOptions {
 // Throws std::invalid_argument (one line) when the start pose is not in the workspace.
 Report trace(const Robot& robot, const TraceOptions& opt);
 
-// The ideal-cable tensions at a pose (6 cables): the linear solve of the equilibrium with
-// straight cables. Empty when the wrench matrix is singular.
-std::optional<Eigen::Matrix<double, 6, 1>> ideal_tensions(const CdprModel& model, double x, double y,
-                                                          double z);
-
-// The ideal-cable IK unknowns (Fx, Fz, L0 per cable) at a pose: the start of the sagging IK.
-std::optional<std::array<double, 18>> ideal_solution(const CdprModel& model, double x, double y, double z);
-
-// One floating-point IK solution at a pose, by damped Newton from the ideal-cable solution.
+// One floating-point IK solution at a pose (6 cables), by damped Newton from the ideal-cable
+// solution (robots/ideal.hpp).
 std::optional<std::array<double, 18>> float_ik(const CdprModel& model, double x, double y, double z);
 
 }  // namespace catena::workspace
