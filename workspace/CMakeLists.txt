@@ -4,6 +4,7 @@ add_library(catena_workspace STATIC
   src/names.cpp
   src/report.cpp
   src/report_schema.cpp
+  src/slice_constraints.cpp
   src/geometry.cpp
   src/ideal.cpp
   src/regions.cpp

@@ -55,7 +55,7 @@ const CdprModel& model() {
 wd::RedundantCrossingStats list(Report& rep) {
   wd::RedundantCrossingOptions co;
   co.z = float_options().z;
-  return wd::list_redundant_crossings(model(), wd::border_constraints(float_options(), n), co, rep);
+  return wd::list_redundant_crossings(model(), wd::border_constraints(float_options(), model()), co, rep);
 }
 
 struct Listed {
@@ -341,7 +341,7 @@ TEST(CrossingsN8, SixCablesIsAnError) {
   o.T = 505.0;
   Report rep;
   wd::RedundantCrossingOptions co;
-  EXPECT_THROW(wd::list_redundant_crossings(m, wd::border_constraints(o, 6), co, rep), std::invalid_argument);
+  EXPECT_THROW(wd::list_redundant_crossings(m, wd::border_constraints(o, m), co, rep), std::invalid_argument);
 }
 
 }  // namespace

@@ -23,15 +23,9 @@
 #include "catena/verify/box_test.hpp"
 #include "catena/verify/families.hpp"
 #include "catena/verify/verify.hpp"
+#include "catena/workspace/slice_constraints.hpp"
 
 namespace catena::verify::detail {
-
-// The lower tension bound of an ideal cable. It mirrors the tracer's kSlackTension
-// (workspace/src/trace_setup.hpp, private to workspace): an ideal cable's IK degenerates as its
-// tension vanishes, so the ideal tracer bounds the slice by T_j >= 1 N too, reported as
-// {"kind": "slack"}. If the two values ever differ, every slack vertex of an ideal report is
-// refused (tests/verify: the ideal fixtures).
-inline constexpr double kSlackTension = 1.0;  // [N]
 
 // Two Limits are the same constraint when kind, cable and bound agree: in an ideal B-tension
 // slice, "tension" (H_j = T^2) and "slack" (H_j = (1 N)^2) are both LimitKind::tension_b.
@@ -39,15 +33,7 @@ inline bool same_limit(const Limit& a, const Limit& b) {
   return a.kind == b.kind && a.cable == b.cable && a.value == b.value;
 }
 
-// A constraint that can bound the slice, as the tracer lists them: the report's name of it
-// (tension | slack | length | altitude), its Limit, and the sign that makes sign *
-// limit_residual > 0 strictly inside (-1 for the upper bounds tension and length, +1 for the
-// lower bounds slack and altitude).
-struct SliceConstraint {
-  workspace::ConstraintKind kind = workspace::ConstraintKind::tension;
-  Limit lim;
-  double inside = -1.0;
-};
+using workspace::SliceConstraint;
 
 struct Context {
   const workspace::Report* report = nullptr;
@@ -62,7 +48,7 @@ struct Context {
   std::optional<Limit> limit_of(const workspace::Leading& l) const {
     if (l.cable < 1 || l.cable > model.n()) return std::nullopt;
     for (const SliceConstraint& c : constraints)
-      if (c.lim.cable == l.cable - 1 && c.kind == l.kind) return c.lim;
+      if (c.lim.cable == l.cable - 1 && c.lead.kind == l.kind) return c.lim;
     return std::nullopt;
   }
   const SliceConstraint* find(const Limit& l) const {
@@ -72,12 +58,12 @@ struct Context {
   }
   // limit_residual * inside_sign > 0 strictly inside.
   double inside_sign(const Limit& l) const {
-    if (const SliceConstraint* c = find(l)) return c->inside;
+    if (const SliceConstraint* c = find(l)) return -c->sign;
     return l.kind == LimitKind::altitude ? 1.0 : -1.0;
   }
   bool is_slack(const Limit& l) const {
     const SliceConstraint* c = find(l);
-    return c && c->kind == workspace::ConstraintKind::slack;
+    return c && c->lead.kind == workspace::ConstraintKind::slack;
   }
   std::string name_of(const Limit& l) const {
     const std::string j = std::to_string(l.cable + 1);
@@ -147,7 +133,7 @@ std::string side_conditions(const Context& ctx, const I* q, const std::vector<Li
     bool skipped = false;
     for (const Limit& s : skip) skipped = skipped || same_limit(s, c);
     if (skipped) continue;
-    const I r = ctx.model.limit_residual(c, q) * I(sc.inside);  // > 0 inside
+    const I r = ctx.model.limit_residual(c, q) * I(-sc.sign);  // > 0 inside
     if (lo_of(r) > 0.0) continue;
     if (monotone && monotone(c)) continue;
     return (hi_of(r) < 0.0 ? "side condition violated: " : "side condition undecided: ") + ctx.name_of(c);

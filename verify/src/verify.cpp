@@ -94,22 +94,9 @@ VerificationResult verify_report(const workspace::Report& report, const VerifyOp
   ctx.mpfr_bits = options.precision == 53 ? 0 : options.precision;
   const workspace::Slice& s = report.slice;
   const int n = ctx.model.n();
-  // The constraints of the tracer's border_constraints (workspace/src/trace_setup.hpp), in its
-  // order: tension; slack for ideal cables (always at B: an ideal cable's tension is the same
-  // along it); length; altitude.
-  using workspace::ConstraintKind;
-  const bool ideal = s.model == workspace::CableModel::ideal;
-  if (ideal && s.T == detail::kSlackTension)
+  if (s.model == workspace::CableModel::ideal && s.T == workspace::kSlackTension)
     throw InputError("report: an ideal slice with T = 1 N has its tension bound at the slack bound");
-  for (int j = 0; j < n; ++j)
-    ctx.constraints.push_back({ConstraintKind::tension, {s.tension == workspace::TensionForm::A ? LimitKind::tension_a : LimitKind::tension_b, j, s.T}, -1.0});
-  if (ideal)
-    for (int j = 0; j < n; ++j)
-      ctx.constraints.push_back({ConstraintKind::slack, {LimitKind::tension_b, j, detail::kSlackTension}, 1.0});
-  if (s.L_max > 0.0)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({ConstraintKind::length, {LimitKind::length, j, s.L_max}, -1.0});
-  if (s.has_h)
-    for (int j = 0; j < n; ++j) ctx.constraints.push_back({ConstraintKind::altitude, {LimitKind::altitude, j, s.h}, 1.0});
+  ctx.constraints = workspace::slice_constraints(s, n);
 
   VerificationResult res;
   res.precision = options.precision;

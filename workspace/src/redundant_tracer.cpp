@@ -33,7 +33,6 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 
 using detail::Constraint;
-using detail::kSlackTension;
 
 // All increasing k-subsets of {0, ..., n - 1}.
 template <int k>
@@ -149,7 +148,7 @@ class RedundantTracer {
   using EndSys = BorderSystem<n, K + 1>;
 
   RedundantTracer(const Robot& robot, const TraceOptions& opt)
-      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, n)),
+      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, model_)),
         sopt_(detail::step_options(opt)) {
     detail::fill_header(rep_, robot, model_, opt);
   }

@@ -55,7 +55,6 @@ struct CrossingSystem {
 using FoldEnd6 = FoldEndSystem<n>;
 
 using detail::Constraint;
-using detail::kSlackTension;
 
 // The next certified step: double it after a step whose first test passed; hold it after one that
 // needed halvings (doubling again would fail the test again: two tests per step instead of 1.5).
@@ -125,7 +124,7 @@ struct SingularFamily {
 class Tracer {
  public:
   Tracer(const Robot& robot, const TraceOptions& opt)
-      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, n)),
+      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, model_)),
         sopt_(detail::step_options(opt)) {
     if (model_.n() != n) throw std::invalid_argument("the tracer handles robots with 6 cables; " + robot.name + " has " + std::to_string(model_.n()));
     detail::fill_header(rep_, robot, model_, opt);
