@@ -3,7 +3,7 @@ file(GLOB CATENA_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cp
 add_executable(catena main.cpp command.cpp output.cpp ${CATENA_COMMANDS})
 target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(lib robots solvers workspace verify)
+foreach(lib robots solvers report workspace verify certify)
   if(TARGET catena::${lib})
     target_link_libraries(catena PRIVATE catena::${lib})
   endif()

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "catena/report/report.hpp"
 #include "catena/verify/compare.hpp"
 #include "catena/verify/json.hpp"
-#include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
 #include "output.hpp"

@@ -2,8 +2,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/request.hpp"
-#include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
 #include "output.hpp"

@@ -5,8 +5,8 @@
 #include <optional>
 #include <sstream>
 
+#include "catena/certify/certify.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/verify/certify.hpp"
 #include "catena/workspace/trace_request.hpp"
 #include "command.hpp"
 #include "common.hpp"

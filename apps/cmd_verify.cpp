@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <optional>
 
+#include "catena/certify/certify.hpp"
+#include "catena/report/report.hpp"
 #include "catena/robots/json_input.hpp"
 #include "catena/verify/certificate.hpp"
-#include "catena/verify/certify.hpp"
 #include "catena/verify/json.hpp"
-#include "catena/workspace/report.hpp"
 #include "command.hpp"
 #include "common.hpp"
 #include "output.hpp"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace catena::app {
 

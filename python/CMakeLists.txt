@@ -46,7 +46,7 @@ nanobind_add_module(_catena NB_STATIC
   src/verify.cpp
   src/paving.cpp
 )
-target_link_libraries(_catena PRIVATE catena::workspace catena::verify)
+target_link_libraries(_catena PRIVATE catena::workspace catena::verify catena::certify)
 foreach(lib paving)
   if(TARGET catena::${lib})
     target_link_libraries(_catena PRIVATE catena::${lib})

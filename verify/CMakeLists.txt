@@ -7,7 +7,6 @@ add_library(catena_verify STATIC
   src/verify_interval_8.cpp
   src/verify_mpfr_8.cpp
   src/compare.cpp
-  src/certify.cpp
   src/whole.cpp
   src/whole_topology.cpp
   src/whole_regions.cpp
@@ -16,4 +15,4 @@ add_library(catena_verify STATIC
 add_library(catena::verify ALIAS catena_verify)
 target_include_directories(catena_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(catena_verify PUBLIC catena_flags catena::interval catena::solvers catena::robots
-                      catena::workspace nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+                      catena::report nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

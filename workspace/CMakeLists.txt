@@ -1,10 +1,6 @@
 # The workspace tracer (paper section III): extremal poses, continuation, completion, crossings,
-# singular curves, regions, and the report they produce.
+# singular curves, regions: the report they produce (report/).
 add_library(catena_workspace STATIC
-  src/names.cpp
-  src/report.cpp
-  src/report_schema.cpp
-  src/slice_constraints.cpp
   src/geometry.cpp
   src/ideal.cpp
   src/regions.cpp
@@ -24,5 +20,5 @@ add_library(catena_workspace STATIC
 )
 add_library(catena::workspace ALIAS catena_workspace)
 target_include_directories(catena_workspace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(catena_workspace PUBLIC catena_flags catena::interval catena::solvers catena::robots
+target_link_libraries(catena_workspace PUBLIC catena_flags catena::interval catena::solvers catena::robots catena::report
                       nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

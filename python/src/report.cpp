@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "catena/workspace/report.hpp"
+#include "catena/report/report.hpp"
 #include "common.hpp"
 
 namespace catena::python {

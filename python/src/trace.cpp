@@ -4,7 +4,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 
-#include "catena/verify/certify.hpp"
+#include "catena/certify/certify.hpp"
 #include "catena/workspace/trace_request.hpp"
 #include "common.hpp"
 

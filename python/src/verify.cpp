@@ -6,8 +6,8 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include "catena/certify/certify.hpp"
 #include "catena/verify/certificate.hpp"
-#include "catena/verify/certify.hpp"
 #include "catena/verify/compare.hpp"
 #include "catena/verify/json.hpp"
 #include "catena/verify/verify.hpp"

@@ -3,7 +3,7 @@
 // generous 1 m; tests/verify/test_verify_whole.cpp tests the statements themselves.
 #pragma once
 
-#include "catena/workspace/report.hpp"
+#include "catena/report/report.hpp"
 
 inline void state_pieces(catena::workspace::Arc& a, double h = 1.0) {
   for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) a.vertices[k].hausdorff = h;

@@ -15,11 +15,11 @@
 #include <random>
 #include <sstream>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/json_input.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/robots/robot_json.hpp"
 #include "catena/robots/robot_checks.hpp"
-#include "catena/workspace/report.hpp"
+#include "catena/robots/robot_json.hpp"
 
 namespace {
 

@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "catena/interval/interval.hpp"
+#include "catena/report/report.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/compare.hpp"
 #include "catena/verify/families.hpp"
 #include "catena/verify/json.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace {
 

@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/ik.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
@@ -14,7 +15,6 @@
 #include "catena/verify/mpfr_support.hpp"
 #include "catena/verify/multipliers.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 #include "stated_bounds.hpp"
 
 namespace {

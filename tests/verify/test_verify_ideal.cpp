@@ -17,8 +17,8 @@
 #include <set>
 #include <sstream>
 
+#include "catena/report/report.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace {
 

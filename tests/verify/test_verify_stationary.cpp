@@ -18,11 +18,11 @@
 #include <set>
 #include <sstream>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/kkt_systems.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 #include "stated_bounds.hpp"
 
 namespace {

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "catena/report/report.hpp"
 #include "catena/verify/certificate.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace {
 

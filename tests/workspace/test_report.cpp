@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "catena/workspace/report.hpp"
+#include "catena/report/report.hpp"
 
 using namespace catena::workspace;
 
@@ -88,7 +88,7 @@ TEST(Report, CsvHasOneRowPerVertex) {
   EXPECT_NE(csv.find("0,0,tension,4,1,1.5,-2.25,1"), std::string::npos);
 }
 
-// The strict schema (workspace/src/report_schema.cpp): each refusal names the field.
+// The strict schema (report/src/report_schema.cpp): each refusal names the field.
 TEST(Report, StrictSchemaNamesTheField) {
   const std::string good = to_json_text(sample());
   auto refused = [&](auto change, const std::string& part) {

@@ -16,14 +16,14 @@
 #include <vector>
 
 #include "catena/interval/mpfr_interval.hpp"
-#include "catena/verify/mpfr_support.hpp"
+#include "catena/report/slice_constraints.hpp"
 #include "catena/robots/redundant.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/newton.hpp"
 #include "catena/verify/box_test.hpp"
 #include "catena/verify/families.hpp"
+#include "catena/verify/mpfr_support.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/slice_constraints.hpp"
 
 namespace catena::verify::detail {
 

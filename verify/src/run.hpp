@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "catena/report/cancelled.hpp"
 #include "catena/robots/kkt_systems.hpp"
-#include "catena/workspace/step.hpp"
 #include "items.hpp"
 #include "catena/verify/multipliers.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "catena/workspace/report.hpp"
+#include "catena/report/report.hpp"
 
 namespace catena::workspace::detail {
 

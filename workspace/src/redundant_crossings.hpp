@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "catena/interval/interval.hpp"
+#include "catena/report/report.hpp"
 #include "catena/robots/hessian_bound.hpp"
 #include "catena/robots/model.hpp"
-#include "catena/workspace/report.hpp"
 #include "trace_setup.hpp"
 
 namespace catena::workspace::detail {

@@ -33,8 +33,8 @@
 #include <string>
 #include <vector>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/model.hpp"
-#include "catena/workspace/report.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "trace_setup.hpp"
 

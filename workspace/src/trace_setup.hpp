@@ -8,10 +8,10 @@
 
 #include <Eigen/Core>
 
+#include "catena/report/report.hpp"
+#include "catena/report/slice_constraints.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/workspace/report.hpp"
-#include "catena/workspace/slice_constraints.hpp"
 #include "catena/workspace/step.hpp"
 #include "catena/workspace/tracer.hpp"
 

@@ -2,10 +2,10 @@
 // verifies its end-points: what a C++ user of the CMake package writes.
 #include <cstdio>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/ik.hpp"
 #include "catena/robots/robot.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 #include "catena/workspace/trace_request.hpp"
 #include "catena/workspace/tracer.hpp"
 

@@ -58,9 +58,9 @@
 #include <string>
 #include <vector>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace catena::verify {
 
@@ -92,7 +92,7 @@ struct VerifyOptions {
   const Robot* robot = nullptr;      // or the robot itself (the tracer's case)
   std::function<void(const std::string& stage, const std::string& message)> progress;
   // Polled by the calling thread after each item; when it returns true the remaining items are
-  // skipped and verify_report throws workspace::Cancelled (catena/workspace/step.hpp).
+  // skipped and verify_report throws workspace::Cancelled (catena/report/cancelled.hpp).
   std::function<bool()> cancelled;
 };
 

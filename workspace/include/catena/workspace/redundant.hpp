@@ -24,8 +24,8 @@
 // slack, a lower bound of 1 N as in the 6-cable tracer).
 #pragma once
 
+#include "catena/report/report.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/workspace/report.hpp"
 #include "catena/workspace/tracer.hpp"
 
 namespace catena::workspace {

@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
+#include "catena/report/report.hpp"
 #include "catena/workspace/geometry.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace catena::workspace {
 

@@ -12,15 +12,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "catena/report/cancelled.hpp"
 #include "catena/solvers/kantorovich.hpp"
 #include "catena/solvers/newton.hpp"
 
 namespace catena::workspace {
-
-// A trace stopped from outside (TraceOptions::cancelled): it returns no report.
-struct Cancelled : std::runtime_error {
-  Cancelled() : std::runtime_error("cancelled") {}
-};
 
 struct StepOptions {
   bool certify = true;

@@ -18,9 +18,9 @@
 #include <optional>
 #include <string>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/robot.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace catena::workspace {
 
@@ -43,7 +43,7 @@ struct TraceOptions {
   bool crossings = true, singular_curves = true, regions = true;
   std::function<void(const std::string& stage, const std::string& message)> progress;
   // Polled before every continuation step and progress message, outside parallel regions; when
-  // it returns true the trace stops by throwing Cancelled (step.hpp). A caller that can be
+  // it returns true the trace stops by throwing Cancelled (report/cancelled.hpp). A caller that can be
   // interrupted (the Python package) stops a trace this way.
   std::function<bool()> cancelled;
 };

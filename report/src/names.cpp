@@ -1,4 +1,4 @@
-#include "catena/workspace/names.hpp"
+#include "catena/report/names.hpp"
 
 namespace catena::workspace {
 

@@ -1,4 +1,4 @@
-#include "catena/workspace/slice_constraints.hpp"
+#include "catena/report/slice_constraints.hpp"
 
 namespace catena::workspace {
 

@@ -1,4 +1,4 @@
-#include "catena/workspace/report.hpp"
+#include "catena/report/report.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/json_input.hpp"
-#include "catena/workspace/report.hpp"
 #include "report_schema.hpp"
 
 namespace catena::workspace {

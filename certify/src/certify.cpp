@@ -1,4 +1,4 @@
-#include "catena/verify/certify.hpp"
+#include "catena/certify/certify.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "catena/workspace/names.hpp"
+#include "catena/report/names.hpp"
 
 namespace catena::workspace {
 

@@ -10,8 +10,8 @@
 
 #include <vector>
 
+#include "catena/report/report.hpp"
 #include "catena/robots/model.hpp"
-#include "catena/workspace/report.hpp"
 
 namespace catena::workspace {
 

@@ -15,9 +15,9 @@
 //                                 InputError; a cancelled trace workspace::Cancelled.
 #pragma once
 
+#include "catena/report/report.hpp"
 #include "catena/robots/robot.hpp"
 #include "catena/verify/verify.hpp"
-#include "catena/workspace/report.hpp"
 #include "catena/workspace/tracer.hpp"
 
 namespace catena::verify {
