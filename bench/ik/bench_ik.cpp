@@ -111,13 +111,11 @@ int main() {
     auto x = s.reduce(qa);
     return int(newton(s, x).converged);
   });
-  const double particular = per_second(nc, [&](int k) { return int(certified_particular_ik(c, cp[k], cq[k]).certified); });
   std::printf("\nCOGIRO (calibrated), slice z = 2 m, %d poses; ratios against the tension margin from scratch\n", nc);
   std::printf("%-44s %14s %8s\n", "case", "solves/s", "ratio");
   std::printf("%-44s %14.1f %8.2f\n", "tension margin from scratch (Ipopt) [base]", margin, 1.0);
   std::printf("%-44s %14.1f %8.2f\n", "tension margin from a neighbour's argmin", warm, warm / margin);
   std::printf("%-44s %14.1f %8.2f\n", "ideal-cable LP margin (Ipopt LP)", ideal, ideal / margin);
   std::printf("%-44s %14.1f %8.2f\n", "fixed-L0 Newton (IkFixedSystem<8,2>), 1 cm", fixed, fixed / margin);
-  std::printf("%-44s %14.1f %8.2f\n", "certified particular IK (Krawczyk, 22 x 22)", particular, particular / margin);
   return 0;
 }

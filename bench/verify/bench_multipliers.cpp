@@ -53,7 +53,7 @@ int main() {
   const double fast = time([&] { return am.linear(u.data()).A[0][0].upper(); });
   const AM::Linear L = am.linear(u.data());
   const double solve = time([&] {
-    verify::detail::IntervalLinear<Interval, AM::C> sol(L.A);
+    IntervalLinear<Interval, AM::C> sol(L.A);
     const auto x = sol.solve(L.b);
     return x ? (*x)[0].upper() : 0.0;
   });

@@ -15,6 +15,7 @@
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/krawczyk.hpp"
 #include "catena/solvers/newton.hpp"
+#include "redundant_oracles.hpp"
 
 namespace {
 

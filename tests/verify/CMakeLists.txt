@@ -1,6 +1,6 @@
 if(TARGET catena::verify)
   catena_test(test_verify SOURCES test_verify.cpp LIBS catena::verify)
-  catena_test(test_verify_8 SOURCES test_verify_8.cpp LIBS catena::certify)
+  catena_test(test_verify_8 SOURCES test_verify_8.cpp LIBS catena::certify catena_test_oracles)
   catena_test(test_verify_ideal SOURCES test_verify_ideal.cpp LIBS catena::verify)
   catena_test(test_verify_stationary SOURCES test_verify_stationary.cpp LIBS catena::certify)
   catena_test(test_verify_whole SOURCES test_verify_whole.cpp LIBS catena::verify)

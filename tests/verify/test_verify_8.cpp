@@ -15,6 +15,7 @@
 #include "catena/verify/mpfr_support.hpp"
 #include "catena/verify/multipliers.hpp"
 #include "catena/verify/verify.hpp"
+#include "redundant_oracles.hpp"
 #include "stated_bounds.hpp"
 
 namespace {
