@@ -1,8 +1,16 @@
-# The catena command: one file per subcommand (cmd_*.cpp), each registering itself.
-file(GLOB CATENA_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(catena main.cpp command.cpp output.cpp ${CATENA_COMMANDS})
+# The catena command: one file per subcommand (cmd_*.cpp), each registering itself; atlas/ holds
+# the parts of `catena atlas`.
+file(GLOB CATENA_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/atlas/*.cpp)
+# The version an atlas names its slices by, from git at every build.
+set(CATENA_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(catena_version BYPRODUCTS ${CATENA_VERSION_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CATENA_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/CatenaVersion.cmake)
+add_executable(catena main.cpp command.cpp output.cpp ${CATENA_COMMANDS} ${CATENA_VERSION_CPP})
+add_dependencies(catena catena_version)
 target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(catena PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)  # the C API only
+target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json MPI::MPI_C)
 foreach(lib robots solvers workspace verify)
   if(TARGET catena::${lib})
     target_link_libraries(catena PRIVATE catena::${lib})

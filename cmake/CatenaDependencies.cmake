@@ -4,6 +4,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3.10 REQUIRED)
 if(CATENA_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
+  find_package(MPI REQUIRED COMPONENTS C)  # catena atlas under mpirun
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)

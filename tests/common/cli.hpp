@@ -28,11 +28,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// `catena <args>` through the shell (args may hold redirections), at most `seconds` long.
-inline CliRun catena(const std::string& args, int seconds = 600) {
+// `catena <args>` through the shell (args may hold redirections), at most `seconds` long;
+// `launcher` runs it (mpirun -n 2).
+inline CliRun catena(const std::string& args, int seconds = 600, const std::string& launcher = "") {
   namespace fs = std::filesystem;
   const fs::path tmp = fs::temp_directory_path() / ("catena-cli-" + std::to_string(::getpid()));
-  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " CATENA_BINARY_DIR "/apps/catena " + args +
+  const std::string cmd = "timeout -s KILL " + std::to_string(seconds) + " " + launcher + " " CATENA_BINARY_DIR "/apps/catena " + args +
                           " >" + tmp.string() + ".out 2>" + tmp.string() + ".err";
   CliRun r;
   const int status = std::system(cmd.c_str());
