@@ -56,7 +56,7 @@ json row_json(const Row& r) {
          {"L_max", s.has_L_max ? json(s.L_max) : json(nullptr)},
          {"h", s.has_h ? json(s.h) : json(nullptr)},
          {"trace", s.certified ? "certified" : "float"},
-         {"status", r.outcome ? workspace::to_string(r.outcome->status) : "failed"},
+         {"status", workspace::to_string(r.outcome ? r.outcome->status : SliceStatus::failed)},
          {"reason", r.outcome ? r.outcome->reason : "no outcome recorded"},
          {"seconds", {{"trace", r.outcome ? r.outcome->trace_s : 0.0}, {"verify", r.outcome ? r.outcome->verify_s : 0.0}}}};
   if (!r.report) return j;

@@ -25,13 +25,19 @@ std::string shown(double v) {
 // What a worker did with a slice, as it travels to rank 0.
 enum class Did : int { done, failed, timeout, skipped };
 
+// A slice whose files cannot be written (a full disk, say) is failed without an outcome (the index
+// says so) and the others go on.
 Did work(const Run& run, int i) {
   const SliceJob& s = run.spec->slices[std::size_t(i)];
-  if (const auto o = recorded(run.dir, s, *run.spec, run.retry_failed); o) return Did::skipped;
-  switch (run_slice(run.exe, run.dir, s, *run.spec).status) {
-    case SliceStatus::done: return Did::done;
-    case SliceStatus::timeout: return Did::timeout;
-    case SliceStatus::failed: break;
+  try {
+    if (const auto o = recorded(run.dir, s, *run.spec, run.retry_failed); o) return Did::skipped;
+    switch (run_slice(run.exe, run.dir, s, *run.spec).status) {
+      case SliceStatus::done: return Did::done;
+      case SliceStatus::timeout: return Did::timeout;
+      case SliceStatus::failed: break;
+    }
+  } catch (const std::exception& e) {
+    progress("atlas", "slice " + std::to_string(i) + ": " + e.what());
   }
   return Did::failed;
 }

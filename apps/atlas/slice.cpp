@@ -30,8 +30,8 @@ struct Child {
 };
 
 // Runs `exe args...` with stdout discarded and stderr kept, killed after `limit` seconds (SIGTERM,
-// so that it removes its temporaries; SIGKILL 2 s later). The child dies with the thread that
-// started it (PR_SET_PDEATHSIG): an atlas that is killed leaves no slice running.
+// so that it removes its temporaries; SIGKILL 2 s later). The child gets SIGTERM too when the
+// thread that started it dies (PR_SET_PDEATHSIG): an atlas that is killed leaves no slice running.
 Child run_child(const fs::path& exe, const std::vector<std::string>& args, double limit) {
   Child c;
   std::vector<std::string> words{exe.string(), "-q"};
@@ -48,7 +48,7 @@ Child run_child(const fs::path& exe, const std::vector<std::string>& args, doubl
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid == 0) {  // only async-signal-safe calls until exec
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
     const int null = ::open("/dev/null", O_RDWR);
     ::dup2(null, 0);

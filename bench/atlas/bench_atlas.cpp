@@ -30,7 +30,7 @@ int main() {
                                     {"mpirun -n 1", mpirun + "1 ", ""},
                                     {"mpirun -n 2", mpirun + "2 ", ""}};
   std::printf("%d slices\n%-20s%10s%12s%8s\n", n, "run", "time [s]", "slices/s", "ratio");
-  double base = 0.0;
+  double base = 0.0, one_rank = 0.0;
   for (std::size_t k = 0; k < configs.size(); ++k) {
     const fs::path out = dir / ("out" + std::to_string(k));
     const std::string cmd = configs[k].launcher + catena + " -o " + out.string() + " " + configs[k].options;
@@ -40,7 +40,9 @@ int main() {
     if (rc != 0) std::printf("(%s: exit status %d)\n", configs[k].name.c_str(), rc);
     const double rate = n / s;
     if (k == 0) base = rate;
+    if (k == 2) one_rank = rate;
     std::printf("%-20s%10.2f%12.3f%8.2f\n", configs[k].name.c_str(), s, rate, rate / base);
+    if (k == 3) std::printf("mpirun -n 2 against mpirun -n 1: %.2f\n", rate / one_rank);
   }
   fs::remove_all(dir);
   return 0;

@@ -166,10 +166,12 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   EXPECT_EQ(differences(contents(resumed), reference), std::vector<std::string>{});  // no temporary left either
 }
 
+// At step 0.01 m the z = 2 m trace takes a minute or more: far beyond the 2 s allowed, whatever the
+// machine; the z = 200 m slice is refused by the tracer at once.
 TEST(Atlas, SliceOverItsTimeoutIsRecordedAndRunAgain) {
   const Scratch s;
   const std::string spec =
-      write(s / "spec.json", R"({"robots": "marionet-crane", "z": [2, 200], "T": 505, "timeout": 1})");
+      write(s / "spec.json", R"({"robots": "marionet-crane", "z": [2, 200], "step": 0.01, "timeout": 2})");
   const auto r = catena("atlas " + spec + " -o " + (s / "a").string());
   EXPECT_EQ(r.code, 1) << r.err;
   const json index = read_json(s / "a" / "index.json");
