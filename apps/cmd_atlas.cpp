@@ -103,7 +103,7 @@ int run_atlas(const AtlasArgs& a) {
     std::cerr << "catena: error: " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 2);
   }
-  MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  atlas::wait_for(code, 0);  // every rank exits with rank 0's code
   MPI_Finalize();
   return code;
 }

@@ -92,6 +92,12 @@ Tally run_threads(const Run& run, int threads) {
   return counter.tally();
 }
 
+void wait_for(int& value, int root) {
+  MPI_Request r;
+  MPI_Ibcast(&value, 1, MPI_INT, root, MPI_COMM_WORLD, &r);
+  wait(r);
+}
+
 Tally run_mpi(const Run& run, int rank, int size) {
   const int n = int(run.spec->slices.size());
   if (rank != 0) {

@@ -27,4 +27,7 @@ Tally run_threads(const Run& run, int threads);
 // rank; the others return theirs.
 Tally run_mpi(const Run& run, int rank, int size);
 
+// MPI_Bcast of one int from `root`, waiting without spinning (while rank 0 writes the index).
+void wait_for(int& value, int root);
+
 }  // namespace catena::app::atlas

@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -92,6 +94,35 @@ std::vector<std::string> differences(const std::map<std::string, std::string>& a
   return out;
 }
 
+// An ASCII PLY whose header counts its vertices and edges, every vertex at one of the stack's z,
+// every edge between two of them.
+void expect_ply(const fs::path& p, const json& zs) {
+  std::istringstream in(slurp(p));
+  std::string line;
+  long nv = -1, ne = -1;
+  std::getline(in, line);
+  ASSERT_EQ(line, "ply");
+  std::getline(in, line);
+  ASSERT_EQ(line, "format ascii 1.0");
+  while (std::getline(in, line) && line != "end_header") {
+    if (line.rfind("element vertex ", 0) == 0) nv = std::stol(line.substr(15));
+    if (line.rfind("element edge ", 0) == 0) ne = std::stol(line.substr(13));
+  }
+  ASSERT_GT(nv, 0);
+  ASSERT_GT(ne, 0);
+  for (long k = 0; k < nv; ++k) {
+    double x, y, z;
+    ASSERT_TRUE(bool(in >> x >> y >> z)) << p;
+    EXPECT_TRUE(std::any_of(zs.begin(), zs.end(), [&](const json& v) { return std::fabs(v.get<double>() - z) < 1e-6; }));
+  }
+  for (long k = 0; k < ne; ++k) {
+    long a, b;
+    ASSERT_TRUE(bool(in >> a >> b)) << p;
+    EXPECT_TRUE(a >= 0 && a < nv && b >= 0 && b < nv);
+  }
+  EXPECT_FALSE(bool(in >> line));  // nothing more
+}
+
 // `mpirun -n 2 catena ...` (as root too, on fewer cores than ranks).
 catena::test::CliRun mpirun(const std::string& args) {
   return catena(args, 900, CATENA_MPIEXEC " --allow-run-as-root --oversubscribe -n 2");
@@ -127,6 +158,17 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   EXPECT_EQ(first.code, done == 12 ? 0 : 1);
   EXPECT_GE(done, 10);
   EXPECT_EQ(index["stacks"].size(), 2u);  // one per T
+  for (const json& st : index["stacks"]) {
+    double volume = 0.0;
+    const auto& z = st["z"];
+    const auto& a = st["union_area"];
+    for (std::size_t i = 1; i < z.size(); ++i)
+      if (!a[i].is_null() && !a[i - 1].is_null())
+        volume += 0.5 * (a[i].get<double>() + a[i - 1].get<double>()) * (z[i].get<double>() - z[i - 1].get<double>());
+    EXPECT_NEAR(st["volume"].get<double>(), volume, 1e-9 * volume);
+    EXPECT_FALSE(st["volume_certified"].get<bool>());
+    expect_ply(alone / st["ply"].get<std::string>(), z);
+  }
   const auto reference = contents(alone);
 
   // A second run finds every slice done and changes nothing.
