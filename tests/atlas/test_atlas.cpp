@@ -1,6 +1,7 @@
 // catena atlas as a user runs it: the same atlas alone and under mpirun -n 2 gives the same files
 // (but for the times), a second run does nothing, a run killed midway and started again ends with
-// the same index, a slice that outruns its timeout is recorded so, and bad SPECs are refused.
+// the same index, a corrupt file is redone, a slice that outruns its timeout is recorded so, and
+// bad SPECs are refused.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -177,6 +178,17 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   EXPECT_NE(again.err.find("0 done, 12 skipped"), std::string::npos) << again.err;
   EXPECT_EQ(differences(contents(alone), reference), std::vector<std::string>{});
 
+  // A truncated report and a corrupt verify output are redone, the rest kept.
+  const auto& rows = index["slices"];
+  const fs::path report = alone / rows[2]["files"]["report"].get<std::string>();
+  const fs::path verify = alone / rows[7]["files"]["verify"].get<std::string>();
+  fs::resize_file(report, fs::file_size(report) / 2);
+  write(verify, "{\"summary\": ");
+  const auto repair = catena("atlas " + spec + " -o " + alone.string());
+  EXPECT_EQ(repair.code, first.code) << repair.err;
+  EXPECT_NE(repair.err.find("2 done, 10 skipped"), std::string::npos) << repair.err;
+  EXPECT_EQ(differences(contents(alone), reference), std::vector<std::string>{});
+
   const auto ranks = mpirun("atlas " + spec + " -o " + mpi.string());
   EXPECT_EQ(ranks.code, first.code) << ranks.err;
   EXPECT_EQ(differences(contents(mpi), reference), std::vector<std::string>{});
@@ -224,6 +236,9 @@ TEST(Atlas, SliceOverItsTimeoutIsRecordedAndRunAgain) {
   const auto again = catena("atlas " + spec + " -o " + (s / "a").string());
   EXPECT_NE(again.err.find("1 skipped"), std::string::npos) << again.err;  // the failure is kept, the timeout redone
   EXPECT_NE(again.err.find("1 timed out"), std::string::npos) << again.err;
+  const auto retry = catena("atlas " + spec + " -o " + (s / "a").string() + " --retry-failed");
+  EXPECT_NE(retry.err.find("0 skipped"), std::string::npos) << retry.err;
+  EXPECT_NE(retry.err.find("1 failed, 1 timed out"), std::string::npos) << retry.err;
 }
 
 TEST(Atlas, BadSpecsAreRefused) {
