@@ -3,7 +3,6 @@
 #include <mpi.h>
 
 #include <atomic>
-#include <cstdio>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -15,12 +14,6 @@
 namespace catena::app::atlas {
 
 namespace {
-
-std::string shown(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 // What a worker did with a slice, as it travels to rank 0.
 enum class Did : int { done, failed, timeout, skipped };

@@ -84,12 +84,6 @@ std::string g17(double v) {
   return b;
 }
 
-std::string shown(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
 // FNV-1a, 64 bits: enough to tell a million slices apart, and the same on every machine.
 std::string fnv1a(const std::string& s) {
   std::uint64_t h = 14695981039346656037ull;
@@ -137,6 +131,12 @@ void check(const Robot& r, const SliceJob& s) {
 }
 
 }  // namespace
+
+std::string shown(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 std::vector<std::string> trace_args(const SliceJob& s) {
   std::vector<std::string> a{"trace", s.robot_file.string(), "--z", g17(s.z), "--T", g17(s.T), "--start",

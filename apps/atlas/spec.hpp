@@ -42,6 +42,9 @@ Spec read_spec(const std::filesystem::path& path);
 // The arguments of the child `catena trace` for a slice, but for -o.
 std::vector<std::string> trace_args(const SliceJob& s);
 
+// A number as messages and labels show it (%g).
+std::string shown(double v);
+
 // This build's version, compiled in (apps/CMakeLists.txt).
 const char* version();
 

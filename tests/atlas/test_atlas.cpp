@@ -268,6 +268,7 @@ TEST(Atlas, BadSpecsAreRefused) {
   write(s / "file", "x");
   expect_input_error(catena("atlas " + spec + " -o " + (s / "file").string(), 60), "not a folder");
   expect_input_error(catena("atlas " + spec + " -o " + (s / "file" / "sub").string(), 60), "is not a folder");
+  expect_input_error(catena("atlas " + spec + " -o /proc/catena-atlas", 60), "cannot create folder");  // unwritable
   expect_input_error(catena("atlas " + (s / "none.json").string() + " -o " + out, 60), "none.json");
   expect_input_error(catena("atlas " + spec + " -o " + out + " --threads -1", 60), "--threads");
   EXPECT_FALSE(fs::exists(out));
