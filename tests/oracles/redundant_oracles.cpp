@@ -15,29 +15,16 @@ namespace catena {
 
 namespace {
 
-// The squared tension of cable i that the margin bounds, in any scalar.
-template <class T>
-T tension_sq(const CdprModel& m, LimitKind kind, int i, const T& Fx, const T& Fz, const T& L0) {
-  if (kind == LimitKind::tension_a) return tension_a_sq(Fx, Fz, L0, m.cable[i].w);
-  return tension_b_sq(Fx, Fz);
-}
-
-void check_kind(LimitKind kind) {
-  if (kind != LimitKind::tension_a && kind != LimitKind::tension_b)
-    throw std::invalid_argument("the tension margin bounds tension_b or tension_a");
-}
-
-// Variable scales: forces in platform weights, lengths in metres (as the margin's NLP).
+// The unknowns in platform weights (forces) and metres (lengths), as the margin's NLP scales them.
 double scale_of(const CdprModel& m, int k) { return k % 3 == 2 ? 1.0 : m.weight(); }
 
-// The stationarity system of min s s.t. t_i^2 / W^2 <= s (i in active), IK(q) = 0, in the
+// The stationarity system of min s s.t. H_i / W^2 <= s (i in active), IK(q) = 0, in the
 // scaled unknowns p = q / d: rows 0..3n-1 are d/dp_k, row 3n is sum lambda = 1; columns are the
 // active lambdas, then the 2n + 6 IK multipliers mu. Templated on the scalar (double over a
 // point, Interval over a box of q).
 template <int n, class T>
 void stationarity_matrix(const CdprModel& m, const std::array<T, 3>& C, const std::vector<T>& q,
-                         const std::vector<int>& active, LimitKind kind,
-                         std::vector<std::vector<T>>& A) {
+                         const std::vector<int>& active, std::vector<std::vector<T>>& A) {
   constexpr int Q = 3 * n, K = 2 * n + 6;
   const int na = int(active.size());
   const double W2 = sqr(m.weight());
@@ -52,8 +39,7 @@ void stationarity_matrix(const CdprModel& m, const std::array<T, 3>& C, const st
   using D3 = Dual<T, 3>;
   for (int a = 0; a < na; ++a) {
     const int i = active[a];
-    const D3 t = tension_sq(m, kind, i, D3::variable(q[3 * i], 0), D3::variable(q[3 * i + 1], 1),
-                            D3::variable(q[3 * i + 2], 2));
+    const D3 t = tension_b_sq(D3::variable(q[3 * i], 0), D3::variable(q[3 * i + 1], 1));
     for (int c = 0; c < 3; ++c) A[3 * i + c][a] = t.v[c] * (scale_of(m, c) / W2);
     A[Q][a] = T(1.0);
   }
@@ -71,11 +57,11 @@ void check_active(const CdprModel& m, const std::vector<int>& active) {
 
 template <int n>
 MinMaxMultipliers multipliers_n(const CdprModel& m, const Eigen::Vector3d& C, const std::vector<double>& q,
-                                const std::vector<int>& active, LimitKind kind) {
+                                const std::vector<int>& active) {
   constexpr int Q = 3 * n, K = 2 * n + 6;
   if (int(q.size()) != Q) throw std::invalid_argument("minmax_multipliers: q must have 3n entries");
   std::vector<std::vector<double>> A;
-  stationarity_matrix<n, double>(m, {C.x(), C.y(), C.z()}, q, active, kind, A);
+  stationarity_matrix<n, double>(m, {C.x(), C.y(), C.z()}, q, active, A);
   const int na = int(active.size());
   Eigen::MatrixXd M(Q + 1, na + K);
   for (int r = 0; r <= Q; ++r)
@@ -94,7 +80,7 @@ MinMaxMultipliers multipliers_n(const CdprModel& m, const Eigen::Vector3d& C, co
 template <int n>
 CertifiedMultipliers certified_multipliers_n(const CdprModel& m, const std::array<Interval, 3>& C,
                                              const std::vector<Interval>& qbox,
-                                             const std::vector<int>& active, LimitKind kind) {
+                                             const std::vector<int>& active) {
   constexpr int Q = 3 * n, N = Q + 1;
   CertifiedMultipliers out;
   if (int(qbox.size()) != Q) throw std::invalid_argument("certified_minmax_multipliers: 3n intervals");
@@ -103,7 +89,7 @@ CertifiedMultipliers certified_multipliers_n(const CdprModel& m, const std::arra
     return out;
   }
   std::vector<std::vector<Interval>> Av;
-  stationarity_matrix<n, Interval>(m, C, qbox, active, kind, Av);
+  stationarity_matrix<n, Interval>(m, C, qbox, active, Av);
   IMat<Interval, N, N> A;
   for (int r = 0; r < N; ++r)
     for (int c = 0; c < N; ++c) A[r][c] = Av[r][c];
@@ -215,26 +201,22 @@ R dispatch(const CdprModel& m, const char* what, F&& f) {
 }  // namespace
 
 MinMaxMultipliers minmax_multipliers(const CdprModel& model, const Eigen::Vector3d& C, const std::vector<double>& q,
-                                     const std::vector<int>& active, LimitKind kind) {
-  check_kind(kind);
+                                     const std::vector<int>& active) {
   check_active(model, active);
   return dispatch<MinMaxMultipliers>(model, "minmax_multipliers",
-                                     [&](auto nc) { return multipliers_n<nc()>(model, C, q, active, kind); });
+                                     [&](auto nc) { return multipliers_n<nc()>(model, C, q, active); });
 }
 
 CertifiedMultipliers certified_minmax_multipliers(const CdprModel& model, const Eigen::Vector3d& C,
-                                                  const std::vector<Interval>& qbox, const std::vector<int>& active,
-                                                  LimitKind kind) {
-  return certified_minmax_multipliers(model, {Interval(C.x()), Interval(C.y()), Interval(C.z())}, qbox, active, kind);
+                                                  const std::vector<Interval>& qbox, const std::vector<int>& active) {
+  return certified_minmax_multipliers(model, {Interval(C.x()), Interval(C.y()), Interval(C.z())}, qbox, active);
 }
 
 CertifiedMultipliers certified_minmax_multipliers(const CdprModel& model, const std::array<Interval, 3>& C,
-                                                  const std::vector<Interval>& qbox, const std::vector<int>& active,
-                                                  LimitKind kind) {
-  check_kind(kind);
+                                                  const std::vector<Interval>& qbox, const std::vector<int>& active) {
   check_active(model, active);
   return dispatch<CertifiedMultipliers>(model, "certified_minmax_multipliers", [&](auto nc) {
-    return certified_multipliers_n<nc()>(model, C, qbox, active, kind);
+    return certified_multipliers_n<nc()>(model, C, qbox, active);
   });
 }
 

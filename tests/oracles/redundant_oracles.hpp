@@ -2,14 +2,14 @@
 // no part of a library: nothing in catena needs them, and each is an independent way to the
 // quantity a test checks.
 //
-//   minmax_multipliers(model, C, q, active [, kind])
-//                     the KKT multipliers lambda of min s s.t. t_i^2 <= s (i in active) at a
+//   minmax_multipliers(model, C, q, active)
+//                     the KKT multipliers lambda of min s s.t. H_i <= s (i in active) at a
 //                     given IK solution q: the least-squares solution of
-//                       sum_i lambda_i grad_q t_i^2 / (m g)^2 + J_q^T mu = 0,  sum_i lambda_i = 1
+//                       sum_i lambda_i grad_q H_i / (m g)^2 + J_q^T mu = 0,  sum_i lambda_i = 1
 //                     (3n + 1 equations, |active| + 2n + 6 unknowns: square for n = 8 and three
 //                     active cables). At a border point with three cables at T the pose is on the
 //                     outer border (the margin equals T there, locally) when every lambda_i >= 0.
-//   certified_minmax_multipliers(model, C, qbox, active [, kind])
+//   certified_minmax_multipliers(model, C, qbox, active)
 //                     the same linear system with its matrix enclosed over an interval box of q
 //                     (e.g. a certified border point), solved by the interval Krawczyk operator
 //                     for linear systems (solvers/linear.hpp): an enclosure of every lambda, so
@@ -47,8 +47,7 @@ struct MinMaxMultipliers {
 };
 
 MinMaxMultipliers minmax_multipliers(const CdprModel& model, const Eigen::Vector3d& C,
-                                     const std::vector<double>& q, const std::vector<int>& active,
-                                     LimitKind kind = LimitKind::tension_b);
+                                     const std::vector<double>& q, const std::vector<int>& active);
 
 struct CertifiedMultipliers {
   bool certified = false;          // every enclosure below is proven
@@ -66,13 +65,11 @@ struct CertifiedMultipliers {
 
 CertifiedMultipliers certified_minmax_multipliers(const CdprModel& model, const Eigen::Vector3d& C,
                                                   const std::vector<Interval>& qbox,
-                                                  const std::vector<int>& active,
-                                                  LimitKind kind = LimitKind::tension_b);
+                                                  const std::vector<int>& active);
 // The same over an interval pose (a certified border point's box has x or y as an interval).
 CertifiedMultipliers certified_minmax_multipliers(const CdprModel& model, const std::array<Interval, 3>& C,
                                                   const std::vector<Interval>& qbox,
-                                                  const std::vector<int>& active,
-                                                  LimitKind kind = LimitKind::tension_b);
+                                                  const std::vector<int>& active);
 
 // q0: 3n; returns false (q untouched) when Newton does not reach |f|_inf <= 1e-10.
 bool solve_ik_fixed_l0(const CdprModel& model, const Eigen::Vector3d& C, const std::vector<int>& fixed,
