@@ -218,6 +218,16 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   const std::string skipped = restart.err.substr(restart.err.rfind("done, ") + 6);
   EXPECT_GE(std::atoi(skipped.c_str()), before) << restart.err;  // what was recorded is not redone
   EXPECT_EQ(differences(contents(resumed), reference), std::vector<std::string>{});  // no temporary left either
+
+  // Its figures: area against z and the stacked borders in 3-D, both PNG.
+  const std::string plot = "/usr/bin/python3 " CATENA_SOURCE_DIR "/scripts/plot_atlas.py " + alone.string();
+  ASSERT_EQ(std::system(plot.c_str()), 0) << plot;
+  for (const char* name : {"area.png", "stacks.png"}) {
+    std::ifstream f(alone / name, std::ios::binary);
+    std::string magic(8, '\0');
+    f.read(magic.data(), 8);
+    EXPECT_EQ(magic, std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+  }
 }
 
 // At step 0.01 m the z = 2 m trace takes a minute or more: far beyond the 2 s allowed, whatever the
