@@ -21,7 +21,7 @@ struct TraceArgs {
   // Not given: the robot file's value (L_max, h: none when the file has none, or with --no-lmax, --no-hmin).
   std::optional<double> z, T, lmax, hmin;
   double step = 0.25;
-  std::string start;
+  std::string start, rpy;
   bool ideal = false, fixed_step = false, exact = false, no_singular = false, no_regions = false;
   bool no_lmax = false, no_hmin = false;
   int threads = 1;
@@ -40,6 +40,15 @@ catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::
     if (!parsed || !(is >> std::ws).eof())
       throw InputError("--start must be x,y (got '" + a.start + "')");
     q.start = {x, y};
+  }
+  if (!a.rpy.empty()) {
+    std::istringstream is(a.rpy);
+    std::array<double, 3> v;
+    char c1, c2;
+    const bool parsed = bool(is >> v[0] >> c1 >> v[1] >> c2 >> v[2]) && c1 == ',' && c2 == ',';
+    if (!parsed || !(is >> std::ws).eof())
+      throw InputError("--rpy must be roll,pitch,yaw in degrees (got '" + a.rpy + "')");
+    q.rpy_deg = v;
   }
   q.L_max = a.lmax;
   q.h_min = a.hmin;
@@ -104,6 +113,7 @@ const bool registered = catena::app::register_command(
        sub.add_option("--z", a->z, "altitude of the slice [m] (default: the robot file's)");
        sub.add_option("--T", a->T, "tension limit [N] (default: the robot file's)");
        sub.add_option("--start", a->start, "start pose x,y [m] (default: the robot file's)");
+       sub.add_option("--rpy", a->rpy, "platform orientation roll,pitch,yaw [deg] (default: the robot file's slice.rpy_deg)");
        sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
        sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
        sub.add_flag("--no-lmax", a->no_lmax, "no length limit, whatever the robot file says");

@@ -51,6 +51,7 @@ json row_json(const Row& r) {
          {"robot", s.robot},
          {"robot_name", s.robot_name},
          {"cables", workspace::to_string(s.model)},
+         {"rpy_deg", s.rpy_deg ? json(*s.rpy_deg) : json(nullptr)},
          {"z", s.z},
          {"T", s.T},
          {"L_max", s.has_L_max ? json(s.L_max) : json(nullptr)},
@@ -77,6 +78,14 @@ json row_json(const Row& r) {
 
 std::string csv_field(const json& v) {
   if (v.is_null()) return "";
+  if (v.is_array()) {  // an orientation: its numbers apart by spaces, no comma to split on
+    std::string s;
+    for (const json& e : v) {
+      if (!s.empty()) s += ' ';
+      s += e.dump();
+    }
+    return s;
+  }
   if (v.is_string()) {
     std::string s = v.get<std::string>(), q = "\"";
     for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -87,7 +96,7 @@ std::string csv_field(const json& v) {
 
 // Seconds last: a reader comparing two runs drops that column.
 std::string csv(const json& rows) {
-  static const char* cols[] = {"slice", "hash", "robot", "cables", "z", "T", "L_max", "h", "trace", "status",
+  static const char* cols[] = {"slice", "hash", "robot", "cables", "rpy_deg", "z", "T", "L_max", "h", "trace", "status",
                                "certified", "union_area", "regions", "arcs", "vertices", "certified_vertices",
                                "verified_items", "verified_not_certified", "reason"};
   std::string out;

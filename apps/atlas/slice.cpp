@@ -114,6 +114,7 @@ json slice_json(const SliceJob& s) {
           {"L_max", s.has_L_max ? json(s.L_max) : json(nullptr)},
           {"h", s.has_h ? json(s.h) : json(nullptr)},
           {"cables", workspace::to_string(s.model)},
+          {"rpy_deg", s.rpy_deg ? json(*s.rpy_deg) : json(nullptr)},
           {"certified", s.certified},
           {"start", {s.start_x, s.start_y}},
           {"step", s.step}};

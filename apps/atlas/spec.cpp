@@ -117,15 +117,19 @@ void check(const Robot& r, const SliceJob& s) {
   q.z = s.z;
   q.T = s.T;
   q.start = {s.start_x, s.start_y};
+  q.rpy_deg = s.rpy_deg;
   if (s.has_L_max) q.L_max = s.L_max; else q.no_L_max = true;
   if (s.has_h) q.h_min = s.h; else q.no_h_min = true;
   q.ideal = s.model == workspace::CableModel::ideal;
   q.certified = s.certified;
   q.step = s.step;
+  Eigen::Vector3d rpy = r.slice.rpy;
+  if (s.rpy_deg)
+    for (int k = 0; k < 3; ++k) rpy[k] = (*s.rpy_deg)[k] * (M_PI / 180.0);
   try {
     workspace::trace_options(r, q);
   } catch (const std::invalid_argument& e) {
-    if (pose_problem(r, {s.start_x, s.start_y, s.z}, r.slice.rpy).empty())
+    if (pose_problem(r, {s.start_x, s.start_y, s.z}, rpy).empty())
       bad("slice " + std::to_string(s.index) + " (" + s.stack + ", z " + shown(s.z) + "): " + e.what());
   }
 }
@@ -145,6 +149,7 @@ std::vector<std::string> trace_args(const SliceJob& s) {
   if (s.has_h) a.insert(a.end(), {"--hmin", g17(s.h)}); else a.push_back("--no-hmin");
   if (s.model == workspace::CableModel::ideal) a.push_back("--ideal");
   if (!s.certified) a.push_back("--float");
+  if (s.rpy_deg) a.insert(a.end(), {"--rpy", g17((*s.rpy_deg)[0]) + "," + g17((*s.rpy_deg)[1]) + "," + g17((*s.rpy_deg)[2])});
   return a;
 }
 
@@ -157,7 +162,7 @@ Spec read_spec(const std::filesystem::path& path) {
   }
   if (!d.is_object()) bad("not a JSON object");
   static const std::set<std::string> known{"description", "robots", "z", "T", "L_max", "h", "cables",
-                                           "start", "certified", "step", "timeout", "verify"};
+                                           "rpy_deg", "start", "certified", "step", "timeout", "verify"};
   for (const auto& [k, v] : d.items())
     if (!known.count(k)) bad("unknown field '" + io::printable(k) + "'");
   if (!d.contains("robots")) bad("no robots");
@@ -185,6 +190,23 @@ Spec read_spec(const std::filesystem::path& path) {
     if (!v) bad("cables: '" + io::printable(m) + "' is not one of " + workspace::word_list<workspace::CableModel>());
     models.push_back(*v);
   }
+  // Orientations: one [roll, pitch, yaw] or a list of them; none given: each robot file's.
+  std::vector<std::optional<std::array<double, 3>>> orientations{std::nullopt};
+  if (d.contains("rpy_deg")) {
+    const json& o = d["rpy_deg"];
+    const json list = o.is_array() && !o.empty() && o[0].is_array() ? o : json::array({o});
+    orientations.clear();
+    for (const json& v : list) {
+      if (!v.is_array() || v.size() != 3) bad("rpy_deg must be [roll, pitch, yaw] or a list of them (degrees)");
+      std::array<double, 3> a;
+      for (int k = 0; k < 3; ++k) {
+        a[k] = number(v[k], "rpy_deg");
+        if (!(std::fabs(a[k]) <= 360.0)) bad("rpy_deg: angles must lie in [-360, 360] degrees");
+      }
+      orientations.push_back(a);
+    }
+    if (orientations.size() > kMaxSlices) bad("rpy_deg has more than " + std::to_string(kMaxSlices) + " values");
+  }
   std::vector<LoadedRobot> robots;
   for (const std::string& a : strings(d["robots"], "robots")) robots.push_back(load(a));
   const auto dim = [&](const char* key, bool nullable, Value fallback) {
@@ -196,40 +218,45 @@ Spec read_spec(const std::filesystem::path& path) {
     const auto none_if_inf = [](double v) { return std::isfinite(v) ? Value{v} : Value{}; };
     const auto zs = dim("z", false, r.slice.z), Ts = dim("T", false, r.tension_limit);
     const auto Ls = dim("L_max", true, none_if_inf(r.slice.L_max)), hs = dim("h", true, none_if_inf(r.slice.h_min));
-    if (robots.size() * models.size() * Ls.size() * hs.size() * Ts.size() * zs.size() > kMaxSlices)
+    if (double(robots.size()) * models.size() * orientations.size() * Ls.size() * hs.size() * Ts.size() * zs.size() >
+        kMaxSlices)
       bad("more than " + std::to_string(kMaxSlices) + " slices");
     for (const auto model : models)
-      for (const Value& L : Ls)
-        for (const Value& h : hs)
-          for (const Value& T : Ts)
-            for (const Value& z : zs) {
-              SliceJob s;
-              s.index = int(spec.slices.size());
-              s.robot = lr.arg;
-              s.robot_name = r.name;
-              s.robot_file = r.file;
-              s.z = *z;
-              s.T = *T;
-              s.start_x = start ? (*start)[0] : r.slice.start.x();
-              s.start_y = start ? (*start)[1] : r.slice.start.y();
-              s.step = step;
-              s.has_L_max = bool(L);
-              s.L_max = L.value_or(0.0);
-              s.has_h = bool(h);
-              s.h = h.value_or(0.0);
-              s.model = model;
-              s.certified = certified;
-              s.stack = lr.arg + " " + workspace::to_string(model) + " T " + shown(s.T) + " L_max " +
-                        (L ? shown(*L) : "none") + " h " + (h ? shown(*h) : "none") + (certified ? "" : " float");
-              check(r, s);
-              std::string key = std::string("catena-atlas-slice/1\n") + version() + "\n" + lr.contents + "\n";
-              for (const std::string& a : trace_args(s)) key += (a == s.robot_file.string() ? "ROBOT" : a) + "\n";
-              key += spec.verify && certified ? "verify\n" : "";
-              s.hash = fnv1a(key);
-              if (const auto [it, fresh] = seen.emplace(s.hash, s.index); !fresh)
-                bad("slices " + std::to_string(it->second) + " and " + std::to_string(s.index) + " are the same slice");
-              spec.slices.push_back(std::move(s));
-            }
+      for (const auto& rpy : orientations)
+        for (const Value& L : Ls)
+          for (const Value& h : hs)
+            for (const Value& T : Ts)
+              for (const Value& z : zs) {
+                SliceJob s;
+                s.index = int(spec.slices.size());
+                s.robot = lr.arg;
+                s.robot_name = r.name;
+                s.robot_file = r.file;
+                s.z = *z;
+                s.T = *T;
+                s.start_x = start ? (*start)[0] : r.slice.start.x();
+                s.start_y = start ? (*start)[1] : r.slice.start.y();
+                s.step = step;
+                s.has_L_max = bool(L);
+                s.L_max = L.value_or(0.0);
+                s.has_h = bool(h);
+                s.h = h.value_or(0.0);
+                s.model = model;
+                s.certified = certified;
+                s.rpy_deg = rpy;
+                s.stack = lr.arg + " " + workspace::to_string(model) +
+                          (rpy ? " rpy " + shown((*rpy)[0]) + "," + shown((*rpy)[1]) + "," + shown((*rpy)[2]) : "") +
+                          " T " + shown(s.T) + " L_max " + (L ? shown(*L) : "none") + " h " + (h ? shown(*h) : "none") +
+                          (certified ? "" : " float");
+                check(r, s);
+                std::string key = std::string("catena-atlas-slice/1\n") + version() + "\n" + lr.contents + "\n";
+                for (const std::string& a : trace_args(s)) key += (a == s.robot_file.string() ? "ROBOT" : a) + "\n";
+                key += spec.verify && certified ? "verify\n" : "";
+                s.hash = fnv1a(key);
+                if (const auto [it, fresh] = seen.emplace(s.hash, s.index); !fresh)
+                  bad("slices " + std::to_string(it->second) + " and " + std::to_string(s.index) + " are the same slice");
+                spec.slices.push_back(std::move(s));
+              }
   }
   return spec;
 }

@@ -1,9 +1,11 @@
 // The SPEC of `catena atlas` (docs/atlas.md): the robots and the grid of slices, read and checked,
-// expanded into one job per slice in a fixed order (robot, cables, L_max, h, T, z: z innermost, so
-// that the slices of one stack are neighbours). Bad input is an InputError of one line.
+// expanded into one job per slice in a fixed order (robot, cables, orientation, L_max, h, T, z: z
+// innermost, so that the slices of one stack are neighbours). Bad input is an InputError of one line.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@ struct SliceJob {
   double z = 0.0, T = 0.0, start_x = 0.0, start_y = 0.0, step = 0.25;
   double L_max = 0.0, h = 0.0;  // when has_L_max, has_h
   bool has_L_max = false, has_h = false;
+  std::optional<std::array<double, 3>> rpy_deg;  // roll, pitch, yaw [deg]; none: the robot file's
   workspace::CableModel model = workspace::CableModel::sagging;
   bool certified = true;
   std::string hash;          // 16 hex digits

@@ -13,13 +13,15 @@ namespace catena::python {
 namespace {
 
 workspace::Report trace(const Robot& robot, std::optional<double> z, std::optional<double> T,
-                        std::optional<std::array<double, 2>> start, std::optional<double> lmax,
+                        std::optional<std::array<double, 2>> start, std::optional<std::array<double, 3>> rpy_deg,
+                        std::optional<double> lmax,
                         std::optional<double> hmin, bool no_lmax, bool no_hmin, bool ideal, bool certified, bool exact_tension, double step,
                         int threads, bool singular_curves, bool regions, nb::object progress) {
   workspace::TraceRequest q;
   q.z = z;
   q.T = T;
   q.start = start;
+  q.rpy_deg = rpy_deg;
   q.L_max = lmax;
   q.h_min = hmin;
   q.no_L_max = no_lmax;
@@ -47,13 +49,14 @@ workspace::Report trace(const Robot& robot, std::optional<double> z, std::option
 
 void bind_trace(nb::module_& m) {
   m.def("trace", &trace, nb::arg("robot"), nb::kw_only(), nb::arg("z") = nb::none(), nb::arg("T") = nb::none(),
-        nb::arg("start") = nb::none(), nb::arg("lmax") = nb::none(), nb::arg("hmin") = nb::none(), nb::arg("no_lmax") = false, nb::arg("no_hmin") = false,
+        nb::arg("start") = nb::none(), nb::arg("rpy_deg") = nb::none(), nb::arg("lmax") = nb::none(), nb::arg("hmin") = nb::none(), nb::arg("no_lmax") = false, nb::arg("no_hmin") = false,
         nb::arg("ideal") = false, nb::arg("certified") = true, nb::arg("exact_tension") = false,
         nb::arg("step") = 0.25, nb::arg("threads") = 1, nb::arg("singular_curves") = true,
         nb::arg("regions") = true, nb::arg("progress") = nb::none(),
         "Traces the border of a horizontal slice of the workspace, as `catena trace` (the same report JSON for "
         "the same options).\n\n"
-        "z [m], T [N], start (x, y) [m]: default the robot file's slice; lmax: limit on the unstrained lengths "
+        "z [m], T [N], start (x, y) [m], rpy_deg (roll, pitch, yaw) [deg]: default the robot file's slice; "
+        "lmax: limit on the unstrained lengths "
         "[m]; hmin: lowest admissible cable altitude [m] (both default to the robot file's slice.L_max, "
         "slice.h_min; no_lmax, no_hmin lift them); ideal: massless inextensible cables; certified=False "
         "is `--float` (fixed step, nothing proven); exact_tension bounds the tension at the winch A instead of "

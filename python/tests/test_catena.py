@@ -45,6 +45,15 @@ def test_float_trace_with_options_gives_the_command_s_report(cli, tmp_path):
     assert without_timings(json.loads(rep.to_json())) == without_timings(json.loads(out.read_text()))
 
 
+def test_orientation_reaches_the_trace_as_from_the_command(cli, tmp_path):
+    out = tmp_path / "r.json"
+    cli("trace", "marionet-crane", "--float", "--rpy", "0,0,5", "--step", "0.1", "--no-regions", "-o", out)
+    rep = catena.trace("marionet-crane", certified=False, rpy_deg=(0, 0, 5), step=0.1, regions=False)
+    report = json.loads(out.read_text())
+    assert without_timings(json.loads(rep.to_json())) == without_timings(report)
+    assert report["slice"]["orientation"][1] == pytest.approx(-math.sin(math.radians(5)))  # R = Rz Ry Rx, row-major
+
+
 def test_report_arrays_are_the_json_numbers(traced):
     rep, doc = traced["py"], traced["cli"]
     assert len(rep.arcs) == len(doc["arcs"]) > 0

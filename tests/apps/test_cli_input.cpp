@@ -215,6 +215,9 @@ TEST(CliInput, DegenerateOptionsAreRefused) {
   expect_input_error(catena("trace marionet-crane --threads 100000" + out), "--threads");
   expect_input_error(catena("trace marionet-crane --lmax -5" + out), "--lmax");
   expect_input_error(catena("trace marionet-crane --lmax 25 --no-lmax" + out), "exclude each other");
+  expect_input_error(catena("trace marionet-crane --rpy 0,5" + out), "--rpy must be roll,pitch,yaw");
+  expect_input_error(catena("trace marionet-crane --rpy 0,0,400" + out), "--rpy: angles must lie in [-360, 360]");
+  expect_input_error(catena("trace marionet-crane --rpy 0,nan,0" + out), "--rpy");
   expect_input_error(catena("ik marionet-crane --pose 2,8,2 --all --threads 0"), "--threads");
   EXPECT_TRUE(s.files().empty());
 }

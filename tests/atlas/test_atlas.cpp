@@ -251,6 +251,31 @@ TEST(Atlas, SliceOverItsTimeoutIsRecordedAndRunAgain) {
   EXPECT_NE(retry.err.find("1 failed, 1 timed out"), std::string::npos) << retry.err;
 }
 
+// Orientations are a dimension of the grid: each its own stack, reaching the trace as --rpy; a zero
+// orientation gives the report of the robot file's own (zero) orientation, bit for bit.
+TEST(Atlas, OrientationsAreSlicesOfTheirOwn) {
+  const Scratch s;
+  const std::string spec = write(s / "spec.json", R"({"robots": "marionet-crane", "z": 2, "T": 505,
+      "rpy_deg": [[0, 0, 0], [0, 0, 5]], "certified": false})");
+  const auto run = catena("atlas " + spec + " -o " + (s / "a").string() + " --threads 2");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const json index = read_json(s / "a" / "index.json");
+  ASSERT_EQ(index["slices"].size(), 2u);
+  EXPECT_EQ(index["stacks"].size(), 2u);
+  EXPECT_EQ(index["slices"][0]["rpy_deg"], json::parse("[0.0, 0.0, 0.0]"));
+  EXPECT_EQ(index["slices"][1]["rpy_deg"], json::parse("[0.0, 0.0, 5.0]"));
+  json zero = read_json(s / "a" / index["slices"][0]["files"]["report"].get<std::string>());
+  const json yawed = read_json(s / "a" / index["slices"][1]["files"]["report"].get<std::string>());
+  EXPECT_NEAR(yawed["slice"]["orientation"][1].get<double>(), -std::sin(5.0 * M_PI / 180.0), 1e-15);
+  const auto plain = catena("-q trace marionet-crane --float --z 2 --T 505 -o " + (s / "plain.json").string());
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  json direct = read_json(s / "plain.json");
+  zero.erase("timings");
+  direct.erase("timings");
+  EXPECT_EQ(zero, direct);
+  EXPECT_NE(slurp(s / "a" / "index.csv").find(",0.0 0.0 5.0,"), std::string::npos);
+}
+
 TEST(Atlas, BadSpecsAreRefused) {
   const Scratch s;
   const std::string out = (s / "out").string();
@@ -274,6 +299,9 @@ TEST(Atlas, BadSpecsAreRefused) {
   refused(R"({"robots": "marionet-crane", "cables": "rubber"})", "'rubber' is not one of sagging, ideal");
   refused(R"({"robots": "marionet-crane", "z": [2, 2]})", "the same slice");
   refused(R"({"robots": "marionet-crane", "timeout": 0})", "timeout must lie in");
+  refused(R"({"robots": "marionet-crane", "rpy_deg": [0, 5]})", "rpy_deg must be [roll, pitch, yaw]");
+  refused(R"({"robots": "marionet-crane", "rpy_deg": [[0, 0, 0], [0, 0]]})", "rpy_deg must be [roll, pitch, yaw]");
+  refused(R"({"robots": "marionet-crane", "rpy_deg": [0, 0, 400]})", "rpy_deg: angles must lie in");
   const std::string spec = write(s / "spec.json", R"({"robots": "marionet-crane"})");
   write(s / "file", "x");
   expect_input_error(catena("atlas " + spec + " -o " + (s / "file").string(), 60), "not a folder");

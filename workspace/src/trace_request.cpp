@@ -23,6 +23,13 @@ TraceOptions trace_options(const Robot& r, const TraceRequest& a) {
   TraceOptions o;
   o.z = a.z ? finite(*a.z, "--z") : r.slice.z;
   o.rpy = r.slice.rpy;
+  if (a.rpy_deg) {
+    for (int k = 0; k < 3; ++k) {
+      const double v = finite((*a.rpy_deg)[k], "--rpy");
+      if (!(std::fabs(v) <= 360.0)) throw std::invalid_argument("--rpy: angles must lie in [-360, 360] degrees");
+      o.rpy[k] = v * (M_PI / 180.0);  // as the robot file reader converts slice.rpy_deg
+    }
+  }
   o.T = a.T ? finite(*a.T, "--T") : r.tension_limit;
   if (const std::string p = tension_limit_problem(r, o.T); !p.empty()) throw std::invalid_argument("--T: " + p);
   o.start_x = r.slice.start.x();

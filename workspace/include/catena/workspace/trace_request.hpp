@@ -19,6 +19,7 @@ namespace catena::workspace {
 struct TraceRequest {
   std::optional<double> z, T;                 // default: the robot file's slice and T
   std::optional<std::array<double, 2>> start;  // default: the robot file's start pose
+  std::optional<std::array<double, 3>> rpy_deg;  // roll, pitch, yaw [deg]; default: the robot file's slice
   std::optional<double> L_max, h_min;          // default: the robot file's slice.L_max, slice.h_min
   bool no_L_max = false, no_h_min = false;     // no such limit, whatever the robot file says
   bool ideal = false;
