@@ -87,18 +87,23 @@ def ik_all(robot: RobotLike, pose: _Sequence[float], *, T: _Optional[float] = No
 
 def trace(robot: RobotLike, *, z: _Optional[float] = None, T: _Optional[float] = None,
           start: _Optional[_Sequence[float]] = None, rpy_deg: _Optional[_Sequence[float]] = None,
-          lmax: _Optional[float] = None, hmin: _Optional[float] = None, ideal: bool = False, certified: bool = True, exact_tension: bool = False, step: float = 0.25,
-          threads: int = 1, singular_curves: bool = True, regions: bool = True, progress: Progress = None) -> Report:
+          lmax: _Optional[float] = None, hmin: _Optional[float] = None, no_lmax: bool = False,
+          no_hmin: bool = False, ideal: bool = False, certified: bool = True, exact_tension: bool = False,
+          step: float = 0.25, threads: int = 1, singular_curves: bool = True, regions: bool = True,
+          progress: Progress = None) -> Report:
     """The border of a horizontal slice of the workspace, certified and verified by default, as
     `catena trace` (the same report for the same options): z [m], T [N], start (x, y) [m] and the
-    platform's orientation rpy_deg (roll, pitch, yaw) [deg] default to the robot file's slice; lmax [m] limits the unstrained lengths, hmin [m] the cables' lowest
-    altitude; ideal: massless inextensible cables; certified=False is `--float`; exact_tension
-    bounds the tension at the winch; step [m]; threads; singular_curves and regions switch those
-    stages. progress(stage, message) gets the command's progress lines. Returns a catena.Report."""
+    platform's orientation rpy_deg (roll, pitch, yaw) [deg] default to the robot file's slice;
+    lmax [m] limits the unstrained lengths, hmin [m] the cables' lowest altitude (both default to
+    the robot file's slice.L_max and slice.h_min; no_lmax, no_hmin lift them); ideal: massless
+    inextensible cables; certified=False is `--float`; exact_tension bounds the tension at the
+    winch; step [m]; threads; singular_curves and regions switch those stages. progress(stage,
+    message) gets the command's progress lines. Returns a catena.Report."""
     return _catena.trace(_robot(robot), z=z, T=T, start=None if start is None else tuple(map(float, start)),
-                         rpy_deg=None if rpy_deg is None else tuple(map(float, rpy_deg)), lmax=lmax, hmin=hmin, ideal=ideal, certified=certified, exact_tension=exact_tension,
-                         step=step, threads=threads, singular_curves=singular_curves, regions=regions,
-                         progress=progress)
+                         rpy_deg=None if rpy_deg is None else tuple(map(float, rpy_deg)), lmax=lmax, hmin=hmin,
+                         no_lmax=no_lmax, no_hmin=no_hmin, ideal=ideal, certified=certified,
+                         exact_tension=exact_tension, step=step, threads=threads,
+                         singular_curves=singular_curves, regions=regions, progress=progress)
 
 
 def verify(report: ReportLike, *, robot: _Optional[RobotLike] = None, **options: _Any) -> Verification:

@@ -236,6 +236,9 @@ def test_a_pose_outside_gives_the_command_s_message(cli, crane):
     (["--step", "20"], {"step": 20}),
     (["--lmax", "-3"], {"lmax": -3}),
     (["--threads", "0"], {"threads": 0}),
+    (["--rpy", "0,0,400"], {"rpy_deg": (0, 0, 400)}),
+    (["--lmax", "25", "--no-lmax"], {"lmax": 25, "no_lmax": True}),
+    (["--hmin", "0", "--no-hmin"], {"hmin": 0, "no_hmin": True}),
 ])
 def test_bad_trace_options_give_the_command_s_message(cli, tmp_path, cli_args, kwargs):
     expected = error_line(cli("trace", "marionet-crane", *cli_args, "-o", tmp_path / "x.json", check=False))
