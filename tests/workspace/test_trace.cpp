@@ -164,6 +164,23 @@ TEST(Trace, FloatTraceAgreesWithCertified) {
   EXPECT_NEAR(fl.union_area, cert.union_area, 0.01 * cert.union_area);
 }
 
+// A face that no IK continuation from its border reaches is neither inside nor outside: it is
+// counted and noted, not dropped. --float at T = 520 N traces no singular curve, so the one face
+// bounded by the arcs holds both sheets of the fold, and every path into it crosses the fold.
+TEST(Trace, FacesNoContinuationReachesAreReported) {
+  const Robot r = crane();
+  TraceOptions o = crane_slice(r);
+  o.T = 520.0;
+  o.certified = false;
+  const Report fl = trace(r, o);
+  ASSERT_TRUE(fl.counts.count("faces_unreached"));
+  EXPECT_GE(fl.counts.at("faces_unreached"), 1);
+  EXPECT_TRUE(std::any_of(fl.notes.begin(), fl.notes.end(), [](const std::string& n) {
+    return n.find("that no IK continuation from their border reached") != std::string::npos;
+  }));
+  EXPECT_FALSE(certified_crane().counts.count("faces_unreached")) << "every face of the 505 N slice is reached";
+}
+
 // The T = 520 N slice (notes of issue 5): the IK fold between the start sheet (a) and a second
 // sheet (b) enters the workspace, S5 and S4 cross at M = (1.8433, 10.4017) on different sheets,
 // and a singular curve bounds the regions of both sheets (Fig. 5). The regions come from the

@@ -33,6 +33,7 @@ RegionOutput build_regions(const RegionInput& in) {
   const int nf = int(faces.size());
   std::vector<std::optional<P2>> inner(nf);
   std::vector<std::vector<std::vector<double>>> sols(nf);
+  std::vector<char> reached(nf, 0);  // some continuation got to the interior point
 
 #pragma omp parallel for schedule(dynamic) num_threads(std::max(1, in.threads))
   for (int f = 0; f < nf; ++f) {
@@ -53,6 +54,7 @@ RegionOutput build_regions(const RegionInput& in) {
       for (const auto& q0 : starts) {
         std::vector<double> q;
         if (!in.ik_from(pl[best][0], pl[best][1], q0, p[0], p[1], q)) continue;
+        reached[f] = 1;
         if (!in.feasible(p[0], p[1], q)) continue;
         bool dup = false;
         for (const auto& s : sols[f]) dup = dup || rel_distance(s, q) < 1e-6;
@@ -133,6 +135,10 @@ RegionOutput build_regions(const RegionInput& in) {
   // Each component: its faces, and the boundary of their union.
   std::map<int, std::vector<int>> comp_faces;
   for (int f = 0; f < nf; ++f) {
+    if (inner[f] && !reached[f]) {
+      ++out.unreached;
+      out.unreached_area += faces[f].area;
+    }
     if (!sols[f].empty()) out.union_area += faces[f].area;
     std::set<int> roots;
     for (int s = 0; s < int(sols[f].size()); ++s) roots.insert(root(parent, base[f] + s));

@@ -146,6 +146,15 @@ void Tracer::regions() {
   rep_.regions = out.regions;
   rep_.union_area = out.union_area;
   rep_.counts["faces"] = out.faces;
+  if (out.unreached > 0) {
+    rep_.counts["faces_unreached"] = out.unreached;
+    std::ostringstream os;
+    os << "regions: " << out.unreached << " face(s), " << out.unreached_area
+       << " m2 in all, that no IK continuation from their border reached (Newton lost, or the path crossed a fold "
+          "of the IK, where a traced singular curve would split the face): neither inside nor outside, in no "
+          "region and not in union_area";
+    rep_.notes.push_back(os.str());
+  }
   rep_.notes.push_back("regions: faces of the arrangement of all arcs and singular curves (border arcs refined to 2 mm "
                        "chords within 5 cm of a singular curve), classified by floating-point IK continuation from arc "
                        "vertices and from both sides of fold points, a sheet per sign of det J_q (not certified)");

@@ -40,6 +40,10 @@ struct RegionOutput {
   std::vector<Region> regions;
   double union_area = 0.0;
   long faces = 0;
+  // Faces that no IK continuation from their border reached (Newton lost, or the path left the
+  // sheet): neither inside nor outside. They are in no region, and the caller says so.
+  long unreached = 0;
+  double unreached_area = 0.0;
 };
 
 RegionOutput build_regions(const RegionInput& in);
