@@ -10,13 +10,11 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "cli.hpp"
 
@@ -205,7 +203,7 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&fa);
   for (int k = 0; k < 6000 && count_files(resumed, ".slice.json") < 3; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ::usleep(100000);  // poll every 0.1 s for the slices recorded so far
   const int before = count_files(resumed, ".slice.json");
   ::kill(pid, SIGKILL);
   int status = 0;
