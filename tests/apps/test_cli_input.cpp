@@ -19,31 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using catena::test::catena;
+using catena::test::Scratch;
 using catena::test::CliRun;
 using catena::test::expect_input_error;
 using nlohmann::json;
 
 const std::string kMarionet = CATENA_SOURCE_DIR "/robots/marionet-crane.json";
 const std::string kFixture = CATENA_SOURCE_DIR "/tests/verify/data/mc_z2_subset.json";
-
-// A folder of its own for each test, removed at the end.
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() / ("catena-input-" + std::to_string(::getpid()) + "-" + t->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  fs::path operator/(const std::string& name) const { return dir / name; }
-  std::vector<std::string> files() const {
-    std::vector<std::string> v;
-    for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
-    std::sort(v.begin(), v.end());
-    return v;
-  }
-};
 
 json marionet() {
   std::ifstream in(kMarionet);

@@ -24,24 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using catena::test::catena;
+using catena::test::Scratch;
 using catena::test::expect_input_error;
 using catena::test::slurp;
 using nlohmann::json;
 
 // 12 MARIONET-CRANE slices: z = 1.5 to 3 m by 0.3, T = 505 and 520 N, certified and verified.
 const char* kSpec = R"({"robots": "marionet-crane", "z": {"from": 1.5, "to": 3, "step": 0.3}, "T": [505, 520]})";
-
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir = fs::temp_directory_path() / ("catena-atlas-" + std::to_string(::getpid()) + "-" + t->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  fs::path operator/(const std::string& name) const { return dir / name; }
-};
 
 std::string write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;

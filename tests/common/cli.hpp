@@ -13,8 +13,31 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace catena::test {
+
+// A folder of its own for each test (named after the test and the process), removed at the end.
+struct Scratch {
+  std::filesystem::path dir;
+  Scratch() {
+    const auto* t = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir = std::filesystem::temp_directory_path() /
+          ("catena-" + std::string(t->test_suite_name()) + "-" + std::to_string(::getpid()) + "-" + t->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir); }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  std::filesystem::path operator/(const std::string& name) const { return dir / name; }
+  std::vector<std::string> files() const {
+    std::vector<std::string> v;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) v.push_back(e.path().filename().string());
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+};
 
 struct CliRun {
   int code = -1;
