@@ -123,13 +123,10 @@ void check(const Robot& r, const SliceJob& s) {
   q.ideal = s.model == workspace::CableModel::ideal;
   q.certified = s.certified;
   q.step = s.step;
-  Eigen::Vector3d rpy = r.slice.rpy;
-  if (s.rpy_deg)
-    for (int k = 0; k < 3; ++k) rpy[k] = (*s.rpy_deg)[k] * (M_PI / 180.0);
   try {
     workspace::trace_options(r, q);
   } catch (const std::invalid_argument& e) {
-    if (pose_problem(r, {s.start_x, s.start_y, s.z}, rpy).empty())
+    if (pose_problem(r, {s.start_x, s.start_y, s.z}, workspace::slice_rpy(r, q)).empty())
       bad("slice " + std::to_string(s.index) + " (" + s.stack + ", z " + shown(s.z) + "): " + e.what());
   }
 }

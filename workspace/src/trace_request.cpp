@@ -16,20 +16,24 @@ double finite(double v, const std::string& opt) {
 }
 }  // namespace
 
+Eigen::Vector3d slice_rpy(const Robot& r, const TraceRequest& a) {
+  if (!a.rpy_deg) return r.slice.rpy;
+  Eigen::Vector3d rpy;
+  for (int k = 0; k < 3; ++k) {
+    const double v = finite((*a.rpy_deg)[k], "--rpy");
+    if (!(std::fabs(v) <= 360.0)) throw std::invalid_argument("--rpy: angles must lie in [-360, 360] degrees");
+    rpy[k] = v * (M_PI / 180.0);  // as the robot file reader converts slice.rpy_deg
+  }
+  return rpy;
+}
+
 TraceOptions trace_options(const Robot& r, const TraceRequest& a) {
   if (r.n() != 6 && r.n() != 8)
     throw std::invalid_argument(r.name + ": the tracer handles robots of 6 or 8 cables, this one has " +
                                 std::to_string(r.n()));
   TraceOptions o;
   o.z = a.z ? finite(*a.z, "--z") : r.slice.z;
-  o.rpy = r.slice.rpy;
-  if (a.rpy_deg) {
-    for (int k = 0; k < 3; ++k) {
-      const double v = finite((*a.rpy_deg)[k], "--rpy");
-      if (!(std::fabs(v) <= 360.0)) throw std::invalid_argument("--rpy: angles must lie in [-360, 360] degrees");
-      o.rpy[k] = v * (M_PI / 180.0);  // as the robot file reader converts slice.rpy_deg
-    }
-  }
+  o.rpy = slice_rpy(r, a);
   o.T = a.T ? finite(*a.T, "--T") : r.tension_limit;
   if (const std::string p = tension_limit_problem(r, o.T); !p.empty()) throw std::invalid_argument("--T: " + p);
   o.start_x = r.slice.start.x();

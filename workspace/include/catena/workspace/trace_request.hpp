@@ -32,4 +32,8 @@ struct TraceRequest {
 
 TraceOptions trace_options(const Robot& robot, const TraceRequest& request);
 
+// The platform's orientation of the slice (rad): request.rpy_deg, converted as the robot file's
+// slice.rpy_deg is, or the robot file's. Throws as trace_options for an angle out of range.
+Eigen::Vector3d slice_rpy(const Robot& robot, const TraceRequest& request);
+
 }  // namespace catena::workspace
