@@ -11,7 +11,7 @@ add_dependencies(catena catena_version)
 target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(catena PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)  # the C API only
 target_link_libraries(catena PRIVATE catena_flags catena::interval CLI11::CLI11 nlohmann_json::nlohmann_json MPI::MPI_C)
-foreach(lib robots solvers report workspace verify certify)
+foreach(lib robots solvers report workspace pave verify certify)
   if(TARGET catena::${lib})
     target_link_libraries(catena PRIVATE catena::${lib})
   endif()

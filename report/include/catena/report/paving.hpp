@@ -1,0 +1,91 @@
+// A paving of a slice: a window of the (x, y) plane cut into cells, each proven inside the
+// workspace W, proven outside it, or undecided (docs/paving.md). `catena pave` writes it, verify
+// re-proves every cell from the certificate the cell carries.
+//
+// W = {(x, y) : some IK solution with L0 <= L_max satisfies every constraint of the slice}, over
+// all IK branches. Inside: for every pose of the cell an IK solution is proven (parametric
+// Krawczyk around the cell's chord plane) and every slice constraint holds strictly over its
+// enclosure. Outside: for every pose of the cell no force system of cables in their vertical
+// planes balances the platform within the tension limit (a dual wrench direction y), or a cable
+// cannot reach. Undecided: neither, with the reason; never dropped.
+// So area(inside) <= area(W within the window) <= area(window) - area(outside).
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "catena/report/report.hpp"
+
+namespace catena::workspace {
+
+enum class CellKind { inside, outside, undecided };
+
+// Why an outside cell is outside.
+//   equilibrium: the wrench direction y has y . (sum of cable wrenches + external wrench) < 0 for
+//                every pose of the cell and every admissible force of every cable;
+//   length:      cable `cable`'s chord is longer than the longest admissible cable can stretch.
+enum class OutsideReason { equilibrium, length };
+
+// Why an undecided cell is undecided.
+//   min_cell:   at the minimal cell size, neither proof succeeded;
+//   no_solution: no IK solution was found at the centre and the relaxation does not exclude it
+//               (a smaller cell would not help the tests this paving runs);
+//   max_cells:  the cell budget ran out before the cell was processed;
+//   cancelled:  the run was cancelled before the cell was processed.
+enum class UndecidedReason { min_cell, no_solution, max_cells, cancelled };
+
+// Where the window comes from: derived (proven to contain W, robots' horizontal equilibrium) or
+// given by the user (W may extend beyond it: the bounds are then bounds within the window).
+enum class WindowSource { derived, given };
+
+// The parametric Krawczyk certificate of an inside cell. The unknowns u are the IK unknowns q
+// (model.hpp layout) without the L0 of the `fixed` cables (n > 6: a particular solution with
+// n - 6 lengths fixed). Chord plane: c(x, y) = u + du_dx (x - xm) + du_dy (y - ym), (xm, ym) the
+// cell's centre. For every pose of the cell the IK has exactly one zero in c + [-radius, radius].
+struct InsideCertificate {
+  std::vector<int> fixed;      // 1-based cables whose L0 is fixed (empty for 6 cables)
+  std::vector<double> L0;      // their unstrained lengths [m]
+  std::vector<double> u;       // at the centre
+  std::vector<double> du_dx, du_dy;
+  std::vector<double> radius;  // per unknown
+  int sheet = 0;               // sign of det J_q over the cell (6 cables), 0 otherwise
+};
+
+struct OutsideCertificate {
+  OutsideReason reason = OutsideReason::equilibrium;
+  std::array<double, 6> y{};   // equilibrium: (force, moment) direction, platform weights
+  int cable = 0;               // length: 1-based
+};
+
+struct Cell {
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  CellKind kind = CellKind::undecided;
+  InsideCertificate inside;    // kind == inside
+  OutsideCertificate outside;  // kind == outside
+  UndecidedReason undecided = UndecidedReason::min_cell;  // kind == undecided
+  double area() const { return (x1 - x0) * (y1 - y0); }
+};
+
+struct Paving {
+  std::string robot;
+  int cables = 0;
+  Slice slice;                        // start pose, step and certified are not used
+  std::array<double, 4> window{};     // x0, x1, y0, y1
+  WindowSource window_source = WindowSource::derived;
+  double min_cell = 0.0;              // [m]
+  std::vector<Cell> cells;            // disjoint, covering the window
+  double inside_area = 0.0, outside_area = 0.0, undecided_area = 0.0;  // m^2
+  std::map<std::string, double> timings;  // seconds per stage
+  std::map<std::string, long> counts;
+  std::vector<std::string> notes;
+};
+
+// The paving as JSON text (schema "catena-paving/1", docs/paving.md). The reader throws
+// std::runtime_error with a one-line message naming the field when the JSON does not follow the
+// schema (cells that do not tile the window among them).
+std::string to_json_text(const Paving& p);
+Paving paving_from_json_text(const std::string& text);
+
+}  // namespace catena::workspace
