@@ -1,5 +1,6 @@
-// The closed sets of names of a workspace report: constraint kinds, stop reasons, border roles,
-// cable models. Code branches on the enums; a name is a word only at the JSON boundary
+// The closed sets of names of a workspace report (constraint kinds, stop reasons, border roles,
+// cable models) and of a paving (cell kinds, why a cell is outside or undecided, where the window
+// comes from). Code branches on the enums; a name is a word only at the JSON boundary
 // (docs/report.md), through to_string and its inverse parse_name, which gives nothing for a word
 // outside the set.
 #pragma once
@@ -45,6 +46,27 @@ enum class BorderRole { unclassified, none, outer, interior, mixed, outside };
 // A probe's direction from a crossing, and why it stopped.
 enum class Direction { x_plus, x_minus, y_plus, y_minus };
 enum class ProbeStop { singular, outside, range, steps };
+
+// A paving's cells (paving.hpp).
+enum class CellKind { inside, outside, undecided };
+
+// Why an outside cell is outside.
+//   equilibrium: the wrench direction y has y . (sum of cable wrenches + external wrench) < 0 for
+//                every pose of the cell and every admissible force of every cable;
+//   length:      cable `cable`'s chord is longer than the longest admissible cable can stretch.
+enum class OutsideReason { equilibrium, length };
+
+// Why an undecided cell is undecided.
+//   min_cell:   at the minimal cell size, neither proof succeeded;
+//   no_solution: no IK solution was found at the centre and the relaxation does not exclude it
+//               (a smaller cell would not help the tests this paving runs);
+//   max_cells:  the cell budget ran out before the cell was processed;
+//   cancelled:  the run was cancelled before the cell was processed.
+enum class UndecidedReason { min_cell, no_solution, max_cells, cancelled };
+
+// Where the window comes from: derived (proven to contain W, robots' horizontal equilibrium) or
+// given by the user (W may extend beyond it: the bounds are then bounds within the window).
+enum class WindowSource { derived, given };
 
 // Names<E>::words: each value of E with its JSON word.
 template <class E>
@@ -101,6 +123,28 @@ struct Names<ProbeStop> {
                                               {ProbeStop::outside, "outside"},
                                               {ProbeStop::range, "range"},
                                               {ProbeStop::steps, "steps"}}};
+};
+
+template <>
+struct Names<CellKind> {
+  static constexpr Words<CellKind, 3> words{
+      {{CellKind::inside, "inside"}, {CellKind::outside, "outside"}, {CellKind::undecided, "undecided"}}};
+};
+template <>
+struct Names<OutsideReason> {
+  static constexpr Words<OutsideReason, 2> words{
+      {{OutsideReason::equilibrium, "equilibrium"}, {OutsideReason::length, "length"}}};
+};
+template <>
+struct Names<UndecidedReason> {
+  static constexpr Words<UndecidedReason, 4> words{{{UndecidedReason::min_cell, "min-cell"},
+                                                    {UndecidedReason::no_solution, "no-solution"},
+                                                    {UndecidedReason::max_cells, "max-cells"},
+                                                    {UndecidedReason::cancelled, "cancelled"}}};
+};
+template <>
+struct Names<WindowSource> {
+  static constexpr Words<WindowSource, 2> words{{{WindowSource::derived, "derived"}, {WindowSource::given, "given"}}};
 };
 
 // The JSON word of v ("" for BorderRole::unclassified).

@@ -20,25 +20,7 @@
 
 namespace catena::workspace {
 
-enum class CellKind { inside, outside, undecided };
-
-// Why an outside cell is outside.
-//   equilibrium: the wrench direction y has y . (sum of cable wrenches + external wrench) < 0 for
-//                every pose of the cell and every admissible force of every cable;
-//   length:      cable `cable`'s chord is longer than the longest admissible cable can stretch.
-enum class OutsideReason { equilibrium, length };
-
-// Why an undecided cell is undecided.
-//   min_cell:   at the minimal cell size, neither proof succeeded;
-//   no_solution: no IK solution was found at the centre and the relaxation does not exclude it
-//               (a smaller cell would not help the tests this paving runs);
-//   max_cells:  the cell budget ran out before the cell was processed;
-//   cancelled:  the run was cancelled before the cell was processed.
-enum class UndecidedReason { min_cell, no_solution, max_cells, cancelled };
-
-// Where the window comes from: derived (proven to contain W, robots' horizontal equilibrium) or
-// given by the user (W may extend beyond it: the bounds are then bounds within the window).
-enum class WindowSource { derived, given };
+// CellKind, OutsideReason, UndecidedReason and WindowSource: names.hpp, with their JSON words.
 
 // The parametric Krawczyk certificate of an inside cell. The unknowns u are the IK unknowns q
 // (model.hpp layout) without the L0 of the `fixed` cables (n > 6: a particular solution with
