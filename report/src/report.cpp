@@ -6,14 +6,14 @@
 
 #include "catena/robots/json_input.hpp"
 #include "report_schema.hpp"
+#include "schema.hpp"
 
 namespace catena::workspace {
 
 using nlohmann::json;
 
-// The JSON form of each part (nlohmann's to_json/from_json, found by argument-dependent lookup).
-void to_json(json& j, const Slice& v);
-void from_json(const json& j, Slice& v);
+// The JSON form of each part (nlohmann's to_json/from_json, found by argument-dependent lookup;
+// the slice's in schema.hpp, a paving has one too).
 void to_json(json& j, const Leading& v);
 void from_json(const json& j, Leading& v);
 void to_json(json& j, const Vertex& v);
@@ -56,14 +56,6 @@ std::vector<double> get_nums(const json& j) {
   v.reserve(j.size());
   for (const json& x : j) v.push_back(x.is_null() ? std::nan("") : x.get<double>());
   return v;
-}
-
-// The value named by the JSON word j, or the error "<where>unknown <what> '<word>'".
-template <class E>
-E get_name(const json& j, const std::string& what, const std::string& where = "") {
-  const std::string s = j.get<std::string>();
-  if (const auto v = parse_name<E>(s)) return *v;
-  throw std::runtime_error(where + "unknown " + what + " '" + s + "'");
 }
 
 }  // namespace

@@ -3,107 +3,41 @@
 // and within sane bounds, every id unique. A report that fails is refused with one line naming
 // the field, e.g. "field 'arcs[3].vertices[7].q': 19 numbers, expected 18 (3n)". What the ids
 // refer to is verify's to check (verify/src/whole_topology.cpp): a report may be a part of one.
-#include <cmath>
 #include <set>
-#include <stdexcept>
 #include <string>
 
 #include "catena/report/report.hpp"
-#include "catena/robots/json_input.hpp"
 #include "report_schema.hpp"
+#include "schema.hpp"
 
 namespace catena::workspace {
 
-namespace {
-
 using nlohmann::json;
 
-std::string number_text(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
+void check_slice(const Schema& s, const json& sl, const std::string& f) {
+  s.fields(sl, f, {"z", "orientation", "T", "start", "L_max", "h", "model", "tension", "certified", "step"});
+  s.number(sl["z"], f + ".z", -kMaxCoordinate, kMaxCoordinate);
+  s.numbers(sl["orientation"], f + ".orientation", 9, -1.0 - 1e-9, 1.0 + 1e-9);
+  s.number(sl["T"], f + ".T", 1e-3, 1e9);
+  s.numbers(sl["start"], f + ".start", 2, -kMaxCoordinate, kMaxCoordinate);
+  s.number_or_null(sl["L_max"], f + ".L_max", 1e-9, kMaxCoordinate);  // null: no limit
+  s.number_or_null(sl["h"], f + ".h", -kMaxCoordinate, kMaxCoordinate);
+  s.name<CableModel>(sl["model"], f + ".model");
+  s.name<TensionForm>(sl["tension"], f + ".tension");
+  s.boolean(sl["certified"], f + ".certified");
+  s.number(sl["step"], f + ".step", 0.0, 10.0);
 }
 
-class Schema {
- public:
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::runtime_error("report does not follow the schema: field '" + io::printable(field) + "': " +
-                             io::printable(what));
-  }
-
-
-  // Exactly these keys (those in `optional` may be missing).
-  void fields(const json& obj, const std::string& where, const std::set<std::string>& required,
-              const std::set<std::string>& optional = {}) const {
-    if (!obj.is_object()) fail(where, "must be an object");
-    for (auto it = obj.begin(); it != obj.end(); ++it)
-      if (!required.count(it.key()) && !optional.count(it.key())) fail(join(where, it.key()), "unknown field");
-    for (const std::string& r : required)
-      if (!obj.contains(r)) fail(join(where, r), "missing");
-  }
-
-  double number(const json& v, const std::string& field, double lo, double hi) const {
-    if (!v.is_number()) fail(field, "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || !(x >= lo && x <= hi))
-      fail(field, "must lie in [" + number_text(lo) + ", " + number_text(hi) + "] (got " + number_text(x) + ")");
-    return x;
-  }
-  // A number, or null for a value the tracer could not compute (NaN).
-  void number_or_null(const json& v, const std::string& field, double lo, double hi) const {
-    if (!v.is_null()) number(v, field, lo, hi);
-  }
-  long integer(const json& v, const std::string& field, long lo, long hi) const {
-    if (!v.is_number_integer()) fail(field, "must be an integer");
-    const long x = v.get<long>();
-    if (x < lo || x > hi) fail(field, "must lie in " + std::to_string(lo) + ".." + std::to_string(hi) + " (got " + std::to_string(x) + ")");
-    return x;
-  }
-  void boolean(const json& v, const std::string& field) const {
-    if (!v.is_boolean()) fail(field, "must be true or false");
-  }
-  std::string text(const json& v, const std::string& field) const {
-    if (!v.is_string()) fail(field, "must be a string");
-    return v.get<std::string>();
-  }
-  // A word of the closed set E (report.hpp).
-  template <class E>
-  E name(const json& v, const std::string& field) const {
-    const std::string s = text(v, field);
-    const std::optional<E> e = parse_name<E>(s);
-    if (!e) fail(field, "'" + s + "' is not one of " + word_list<E>());
-    return *e;
-  }
-  // Why an arc stopped: a StopKind's word, or "cable <1..n> at T".
-  Stop stop(const json& v, const std::string& field, int n) const {
-    const std::string s = text(v, field);
-    const std::optional<Stop> e = parse_name<Stop>(s);
-    if (!e || (e->kind == StopKind::cable_at_T && e->cable > n))
-      fail(field, "'" + s + "' is not one of " + word_list<StopKind>() + ", cable <1.." + std::to_string(n) + "> at T");
-    return *e;
-  }
-  const json& array(const json& v, const std::string& field) const {
-    if (!v.is_array()) fail(field, "must be an array");
-    return v;
-  }
-  // An array of exactly `size` numbers within [lo, hi] (`nulls`: null allowed for NaN).
-  void numbers(const json& v, const std::string& field, std::size_t size, double lo, double hi, bool nulls = false) const {
-    array(v, field);
-    if (v.size() != size) fail(field, std::to_string(v.size()) + " numbers, expected " + std::to_string(size));
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      const std::string f = field + "[" + std::to_string(k) + "]";
-      if (nulls) number_or_null(v[k], f, lo, hi);
-      else number(v[k], f, lo, hi);
-    }
-  }
-  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
-  static std::string item(const std::string& a, std::size_t k) { return a + "[" + std::to_string(k) + "]"; }
-};
-
-constexpr double kMaxCoordinate = 1e4;    // [m], as robot files
-constexpr double kMaxUnknown = 1e12;      // forces [N], lengths [m], kernel and multiplier entries
-
-}  // namespace
+void check_timings_counts_notes(const Schema& s, const json& j) {
+  const json& timings = j["timings"];
+  if (!timings.is_object()) s.fail("timings", "must be an object");
+  for (auto it = timings.begin(); it != timings.end(); ++it) s.number(*it, "timings." + it.key(), 0.0, 1e9);
+  const json& counts = j["counts"];
+  if (!counts.is_object()) s.fail("counts", "must be an object");
+  for (auto it = counts.begin(); it != counts.end(); ++it) s.integer(*it, "counts." + it.key(), 0, 1L << 50);
+  const json& notes = s.array(j["notes"], "notes");
+  for (std::size_t k = 0; k < notes.size(); ++k) s.text(notes[k], Schema::item("notes", k));
+}
 
 void check_report_schema(const json& j) {
   const Schema s;
@@ -113,18 +47,7 @@ void check_report_schema(const json& j) {
   const int n = int(s.integer(j["cables"], "cables", 6, 64));
   const std::size_t q3 = std::size_t(3 * n);
 
-  const json& sl = j["slice"];
-  s.fields(sl, "slice", {"z", "orientation", "T", "start", "L_max", "h", "model", "tension", "certified", "step"});
-  s.number(sl["z"], "slice.z", -kMaxCoordinate, kMaxCoordinate);
-  s.numbers(sl["orientation"], "slice.orientation", 9, -1.0 - 1e-9, 1.0 + 1e-9);
-  s.number(sl["T"], "slice.T", 1e-3, 1e9);
-  s.numbers(sl["start"], "slice.start", 2, -kMaxCoordinate, kMaxCoordinate);
-  s.number_or_null(sl["L_max"], "slice.L_max", 1e-9, kMaxCoordinate);  // null: no limit
-  s.number_or_null(sl["h"], "slice.h", -kMaxCoordinate, kMaxCoordinate);
-  s.name<CableModel>(sl["model"], "slice.model");
-  s.name<TensionForm>(sl["tension"], "slice.tension");
-  s.boolean(sl["certified"], "slice.certified");
-  s.number(sl["step"], "slice.step", 0.0, 10.0);
+  check_slice(s, j["slice"], "slice");
 
   s.array(j["anchors"], "anchors");
   if (j["anchors"].size() != std::size_t(n))
@@ -301,14 +224,7 @@ void check_report_schema(const json& j) {
     refs(rg["arcs"], f + ".arcs", arcs.size());
   }
   s.number(j["union_area"], "union_area", 0.0, 4.0 * kMaxCoordinate * kMaxCoordinate);
-  const json& timings = j["timings"];
-  if (!timings.is_object()) s.fail("timings", "must be an object");
-  for (auto it = timings.begin(); it != timings.end(); ++it) s.number(*it, "timings." + it.key(), 0.0, 1e9);
-  const json& counts = j["counts"];
-  if (!counts.is_object()) s.fail("counts", "must be an object");
-  for (auto it = counts.begin(); it != counts.end(); ++it) s.integer(*it, "counts." + it.key(), 0, 1L << 50);
-  const json& notes = s.array(j["notes"], "notes");
-  for (std::size_t k = 0; k < notes.size(); ++k) s.text(notes[k], Schema::item("notes", k));
+  check_timings_counts_notes(s, j);
 }
 
 }  // namespace catena::workspace
