@@ -1,8 +1,10 @@
-# The report of a slice: its types, the closed sets of names, the strict JSON reader and writer,
-# and the constraints its slice states. The tracer writes it, verify reads it; neither is needed
-# to read one.
+# The report of a slice and the paving of one: their types, the closed sets of names, their strict
+# JSON readers and writers, and the constraints a slice states. The tracer and the paver write
+# them, verify reads them; neither is needed to read one.
 add_library(catena_report STATIC
   src/names.cpp
+  src/paving.cpp
+  src/paving_schema.cpp
   src/report.cpp
   src/report_schema.cpp
   src/slice_constraints.cpp
