@@ -433,6 +433,29 @@ TEST(PavingJson, RefusesCellsThatDoNotTileTheWindow) {
   }
 }
 
+// Random edits of a document's bytes are read or refused with std::runtime_error: no other
+// exception (nlohmann's own, std::out_of_range) escapes the reader.
+TEST(PavingJson, EditedBytesAreReadOrRefused) {
+  const std::string good = to_json_text(Synthetic(8, 5).grid(3, 2));
+  std::mt19937_64 rng(99);
+  const std::string alphabet = "{}[],:\"0123456789.-+eE aznul";
+  int refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = good;
+    for (int edits = 1 + int(rng() % 3); edits > 0; --edits) {
+      const std::size_t at = rng() % text.size();
+      if (rng() % 4 == 0) text.erase(at, 1);
+      else text[at] = alphabet[rng() % alphabet.size()];
+    }
+    try {
+      paving_from_json_text(text);
+    } catch (const std::runtime_error&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 1500);  // the others mostly changed a digit of a certificate: a valid paving
+}
+
 // 10^5 cells (a third inside: 18 numbers x 4 each) written and read back, and one overlap among
 // them found. No time is asserted: the run shows the reader is O(n log n) in practice.
 TEST(PavingJson, HundredThousandCells) {
