@@ -7,6 +7,7 @@ add_library(catena_robots STATIC
   src/minmax.cpp
   src/redundant.cpp
   src/ik_enumeration.cpp
+  src/force_bound.cpp
   src/request.cpp
 )
 add_library(catena::robots ALIAS catena_robots)
