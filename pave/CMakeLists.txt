@@ -2,6 +2,7 @@
 # or undecided (pave.hpp). Its result type and JSON are the report library's (report/paving.hpp).
 add_library(catena_pave STATIC
   src/window.cpp
+  src/equilibrium_direction.cpp
 )
 add_library(catena::pave ALIAS catena_pave)
 target_include_directories(catena_pave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
