@@ -1,6 +1,6 @@
 // The outside-cell certificate (robots/force_bound.hpp) and its direction search
 // (pave/equilibrium_direction.hpp) against sampled forces, the catenary itself, the certified IK
-// enumeration, ideal cables and the derived window.
+// enumeration, ideal cables (6 and 8 cables), the derived window and the reach bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -233,6 +233,33 @@ TEST(ForceBound, IdealTensionsAreNeverExcluded) {
     }
   EXPECT_GT(balanced, 20);
   EXPECT_GT(unbalanced_proven, 5);  // and the relaxation is not vacuous for ideal cables either
+}
+
+// Eight cables (calibrated COGIRO): where straight cables balance the platform within the limit
+// (ideal_margin, any n), their forces lie in the sectors of the sagging model too, so no pose is
+// proved outside there; the start pose (0, 0) is such a pose.
+TEST(ForceBound, IdealMarginOfEightCables) {
+  const CdprModel m(catena::load_robot(std::string(CATENA_SOURCE_DIR) + "/robots/cogiro-calibrated.json"));
+  constexpr double T = 470.0;
+  const auto win = catena::pave::derived_window(m, kZ);
+  std::mt19937 rng(13);
+  int balanced = 0, proven = 0;
+  for (int a = 0; a < 9; ++a)
+    for (int b = 0; b < 9; ++b) {
+      const double x = win[0] + (win[1] - win[0]) * (a + 0.5) / 9, y = win[2] + (win[3] - win[2]) * (b + 0.5) / 9;
+      const bool by_direction = bool(catena::pave::equilibrium_direction(m, x, y, kZ, T, false));
+      proven += by_direction;
+      const catena::IdealMargin im = catena::ideal_margin(m, Eigen::Vector3d(x, y, kZ));
+      if (!im.ok || !(im.margin < T)) continue;
+      ++balanced;
+      EXPECT_FALSE(by_direction) << x << ", " << y << ": straight cables need " << im.margin << " N";
+      for (int k = 0; k < 10; ++k)
+        EXPECT_GE(catena::equilibrium_bound(m, Interval(x), Interval(y), kZ, T, false, random_dir(rng)), 0.0);
+    }
+  EXPECT_GT(balanced, 5);
+  EXPECT_GT(proven, 5);
+  EXPECT_FALSE(catena::pave::equilibrium_direction(m, 0.0, 0.0, kZ, T, false));
+  EXPECT_FALSE(catena::pave::equilibrium_direction(m, 0.0, 0.0, kZ, T, true));
 }
 
 // Just outside the derived window every cable pulls the platform back towards the window: the
