@@ -23,7 +23,7 @@ include(cmake/CatenaOptions.cmake)
 include(cmake/CatenaDependencies.cmake)
 
 # One library target per folder; each folder exposes include/catena/<folder>/.
-foreach(dir interval robots solvers report workspace pave verify certify)
+foreach(dir interval robots solvers report workspace verify pave certify)
   add_subdirectory(${dir})
 endforeach()
 if(CATENA_BUILD_APPS)

@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "common.hpp"
 #include "output.hpp"
+#include "slice_args.hpp"
 
 namespace {
 
@@ -18,45 +19,16 @@ using catena::app::InputError;
 
 struct TraceArgs {
   std::string robot, output;
-  // Not given: the robot file's value (L_max, h: none when the file has none, or with --no-lmax, --no-hmin).
-  std::optional<double> z, T, lmax, hmin;
+  catena::app::SliceArgs slice;
   double step = 0.25;
-  std::string start, rpy;
-  bool ideal = false, fixed_step = false, exact = false, no_singular = false, no_regions = false;
-  bool no_lmax = false, no_hmin = false;
+  bool fixed_step = false, no_singular = false, no_regions = false;
   int threads = 1;
 };
 
 // Options to tracer options, with the robot file's defaults (workspace/trace_request.hpp).
 catena::workspace::TraceOptions trace_options(const TraceArgs& a, const catena::Robot& r) {
-  catena::workspace::TraceRequest q;
-  q.z = a.z;
-  q.T = a.T;
-  if (!a.start.empty()) {
-    std::istringstream is(a.start);
-    double x, y;
-    char comma;
-    const bool parsed = bool(is >> x >> comma >> y) && comma == ',';
-    if (!parsed || !(is >> std::ws).eof())
-      throw InputError("--start must be x,y (got '" + a.start + "')");
-    q.start = {x, y};
-  }
-  if (!a.rpy.empty()) {
-    std::istringstream is(a.rpy);
-    std::array<double, 3> v;
-    char c1, c2;
-    const bool parsed = bool(is >> v[0] >> c1 >> v[1] >> c2 >> v[2]) && c1 == ',' && c2 == ',';
-    if (!parsed || !(is >> std::ws).eof())
-      throw InputError("--rpy must be roll,pitch,yaw in degrees (got '" + a.rpy + "')");
-    q.rpy_deg = v;
-  }
-  q.L_max = a.lmax;
-  q.h_min = a.hmin;
-  q.no_L_max = a.no_lmax;
-  q.no_h_min = a.no_hmin;
-  q.ideal = a.ideal;
+  catena::workspace::TraceRequest q = catena::app::slice_request(a.slice);
   q.certified = !a.fixed_step;
-  q.exact_tension = a.exact;
   q.step = a.step;
   q.threads = a.threads;
   q.singular_curves = !a.no_singular;
@@ -110,17 +82,8 @@ const bool registered = catena::app::register_command(
      [](CLI::App& sub) -> std::function<int()> {
        auto a = std::make_shared<TraceArgs>();
        sub.add_option("robot", a->robot, "robot file, or the name of a robot in robots/")->required();
-       sub.add_option("--z", a->z, "altitude of the slice [m] (default: the robot file's)");
-       sub.add_option("--T", a->T, "tension limit [N] (default: the robot file's)");
-       sub.add_option("--start", a->start, "start pose x,y [m] (default: the robot file's)");
-       sub.add_option("--rpy", a->rpy, "platform orientation roll,pitch,yaw [deg] (default: the robot file's slice.rpy_deg)");
-       sub.add_option("--lmax", a->lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
-       sub.add_option("--hmin", a->hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
-       sub.add_flag("--no-lmax", a->no_lmax, "no length limit, whatever the robot file says");
-       sub.add_flag("--no-hmin", a->no_hmin, "no altitude limit, whatever the robot file says");
-       sub.add_flag("--ideal", a->ideal, "ideal (massless, inextensible) cables");
+       catena::app::add_slice_options(sub, a->slice);
        sub.add_flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
-       sub.add_flag("--exact-tension", a->exact, "bound the tension at the upper end A, not the paper's H_j");
        sub.add_option("--step", a->step, "largest step (--float: the step) [m]")->capture_default_str();
        sub.add_option("--threads", a->threads, "threads")->capture_default_str();
        sub.add_flag("--no-singular", a->no_singular, "do not trace singular curves");

@@ -1,14 +1,16 @@
 // catena verify REPORT -o verified.json: re-proves every item of a workspace report, and the report
-// as a whole, from the robot file alone (verify/certificate.hpp). Exit 0 when everything is certified (or --allow-uncertain),
+// as a whole, from the robot file alone (verify/certificate.hpp); given a paving, every cell. Exit 0 when everything is certified (or --allow-uncertain),
 // 1 when something is not, 2 for bad input.
 #include <cstdio>
 #include <optional>
 
 #include "catena/certify/certify.hpp"
+#include "catena/report/paving.hpp"
 #include "catena/report/report.hpp"
 #include "catena/robots/json_input.hpp"
 #include "catena/verify/certificate.hpp"
 #include "catena/verify/json.hpp"
+#include "catena/verify/paving.hpp"
 #include "command.hpp"
 #include "common.hpp"
 #include "output.hpp"
@@ -29,6 +31,31 @@ catena::workspace::Report read_report(const std::string& path) {
   }
 }
 
+bool is_paving(const std::string& path) {
+  std::string text;
+  try {
+    text = catena::io::read_input_file(path, std::size_t(1) << 30);
+  } catch (const catena::io::InputFileError& e) {
+    throw InputError(e.what());
+  }
+  // A report never names the paving's schema; a file that is neither is left to the report reader.
+  return text.find("\"catena-paving/") != std::string::npos;
+}
+
+catena::workspace::Paving read_paving(const std::string& path) {
+  std::string text;
+  try {
+    text = catena::io::read_input_file(path, std::size_t(1) << 30);
+  } catch (const catena::io::InputFileError& e) {
+    throw InputError(e.what());
+  }
+  try {
+    return catena::workspace::paving_from_json_text(text);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
 }  // namespace catena::app
 
 namespace {
@@ -42,6 +69,36 @@ struct VerifyArgs {
   double tolerance = 1e-9, max_tolerance = 1e-8, max_hausdorff = 0.0;
   int max_bisections = catena::verify::VerifyOptions{}.max_bisections;
 };
+
+// A paving: every cell proven again (verify/paving.hpp). Exit 0 when every cell and the window
+// are proven, 1 otherwise.
+int run_verify_paving(const VerifyArgs& a, const catena::verify::VerifyOptions& o,
+                      std::optional<catena::app::OutputFile>& out) {
+  const catena::workspace::Paving p = catena::app::read_paving(a.report);
+  catena::verify::PavingVerification v;
+  try {
+    v = catena::verify::verify_paving(p, o);
+  } catch (const catena::verify::InputError& e) {
+    throw InputError(e.what());
+  }
+  nlohmann::json j{{"schema", "catena-paving-verification/1"},
+                   {"inside", v.inside},
+                   {"outside", v.outside},
+                   {"undecided", v.undecided},
+                   {"window_proven", v.window_proven},
+                   {"all_proven", v.all_proven()}};
+  j["refused"] = nlohmann::json::array();
+  for (const auto& r : v.refused) j["refused"].push_back({{"cell", r.index}, {"reason", r.reason}});
+  if (!v.window_proven) j["window_reason"] = v.window_reason;
+  if (out) catena::app::commit({{&*out, j.dump(1) + "\n"}});
+  std::printf("cells proven: %ld inside, %ld outside; %ld undecided; %zu refused\n", v.inside, v.outside, v.undecided,
+              v.refused.size());
+  if (!v.window_proven) std::printf("window not proven: %s\n", v.window_reason.c_str());
+  for (std::size_t k = 0; k < v.refused.size() && k < 10; ++k)
+    std::printf("refused: cell %ld: %s\n", v.refused[k].index, v.refused[k].reason.c_str());
+  if (v.refused.size() > 10) std::printf("(%zu more refused, reasons in the output)\n", v.refused.size() - 10);
+  return v.all_proven() || a.allow_uncertain ? 0 : 1;
+}
 
 int run_verify(const VerifyArgs& a) {
   std::optional<catena::app::OutputFile> out;  // refused before the work, not after
@@ -62,6 +119,7 @@ int run_verify(const VerifyArgs& a) {
   } catch (const catena::verify::InputError& e) {
     throw InputError(e.what());
   }
+  if (catena::app::is_paving(a.report)) return run_verify_paving(a, o, out);
   const catena::workspace::Report rep = catena::app::read_report(a.report);
   catena::verify::VerificationResult res;
   try {
@@ -101,7 +159,7 @@ const bool registered = catena::app::register_command({
     "verify", "prove every item of a workspace report again, from the robot file alone",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<VerifyArgs>();
-      sub.add_option("report", a->report, "report.json written by catena trace")->required();
+      sub.add_option("report", a->report, "report.json written by catena trace, or paving.json by catena pave")->required();
       sub.add_option("-o,--output", a->output, "verified.json (written atomically)");
       sub.add_option("--robot", a->robot, "robot file (default: robots/<name>.json of the report's robot)");
       sub.add_option("--precision", a->precision, "53 (double intervals), 113 or 256 (MPFR bits)");

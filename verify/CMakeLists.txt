@@ -11,6 +11,8 @@ add_library(catena_verify STATIC
   src/whole_topology.cpp
   src/whole_regions.cpp
   src/whole_branches.cpp
+  src/cell_proof.cpp
+  src/paving.cpp
 )
 add_library(catena::verify ALIAS catena_verify)
 target_include_directories(catena_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

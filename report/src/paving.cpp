@@ -22,7 +22,8 @@ void from_json(const json& j, Cell& v);
 
 void to_json(json& j, const InsideCertificate& v) {
   j = json{{"fixed", v.fixed}, {"L0", v.L0},         {"u", v.u},          {"du_dx", v.du_dx},
-           {"du_dy", v.du_dy}, {"radius", v.radius}, {"sheet", v.sheet}};
+           {"du_dy", v.du_dy}, {"du_dxx", v.du_dxx}, {"du_dxy", v.du_dxy}, {"du_dyy", v.du_dyy},
+           {"radius", v.radius}, {"sheet", v.sheet}};
 }
 void from_json(const json& j, InsideCertificate& v) {
   v.fixed = j.at("fixed").get<std::vector<int>>();
@@ -30,6 +31,9 @@ void from_json(const json& j, InsideCertificate& v) {
   v.u = j.at("u").get<std::vector<double>>();
   v.du_dx = j.at("du_dx").get<std::vector<double>>();
   v.du_dy = j.at("du_dy").get<std::vector<double>>();
+  v.du_dxx = j.at("du_dxx").get<std::vector<double>>();
+  v.du_dxy = j.at("du_dxy").get<std::vector<double>>();
+  v.du_dyy = j.at("du_dyy").get<std::vector<double>>();
   v.radius = j.at("radius").get<std::vector<double>>();
   v.sheet = j.at("sheet").get<int>();
 }
@@ -78,6 +82,7 @@ std::string to_json_text(const Paving& p) {
                   {"robot", p.robot},
                   {"cables", p.cables},
                   {"slice", p.slice},
+                  {"anchors", p.anchors},
                   {"window", p.window},
                   {"window_source", to_string(p.window_source)},
                   {"min_cell", p.min_cell},
@@ -87,7 +92,7 @@ std::string to_json_text(const Paving& p) {
                   {"notes", p.notes}};
   std::string out = "{\n";
   const auto field = [&](const char* key) { out += std::string(" \"") + key + "\": " + head.at(key).dump() + ",\n"; };
-  for (const char* key : {"schema", "robot", "cables", "slice", "window", "window_source", "min_cell", "areas"}) field(key);
+  for (const char* key : {"schema", "robot", "cables", "slice", "anchors", "window", "window_source", "min_cell", "areas"}) field(key);
   out += " \"cells\": [";
   for (std::size_t k = 0; k < p.cells.size(); ++k) out += (k ? ",\n  " : "\n  ") + json(p.cells[k]).dump();
   out += "\n ],\n";
@@ -110,6 +115,7 @@ Paving paving_from_json_text(const std::string& text) {
     p.robot = j.at("robot").get<std::string>();
     p.cables = j.at("cables").get<int>();
     p.slice = j.at("slice").get<Slice>();
+    p.anchors = j.at("anchors").get<std::vector<std::array<double, 3>>>();
     p.window = j.at("window").get<std::array<double, 4>>();
     p.window_source = get_name<WindowSource>(j.at("window_source"), "window source");
     p.min_cell = j.at("min_cell").get<double>();

@@ -48,7 +48,7 @@ E tagged(const Schema& s, const json& obj, const std::string& field, const char*
 }
 
 void inside(const Schema& s, const json& c, const std::string& f, int n) {
-  s.fields(c, f, {"fixed", "L0", "u", "du_dx", "du_dy", "radius", "sheet"});
+  s.fields(c, f, {"fixed", "L0", "u", "du_dx", "du_dy", "du_dxx", "du_dxy", "du_dyy", "radius", "sheet"});
   // n - 6 lengths fixed make the IK square (2n + 6 equations in 3n unknowns): paving.hpp.
   const json& fixed = s.array(c["fixed"], f + ".fixed");
   const std::size_t m = std::size_t(n - 6);
@@ -63,7 +63,7 @@ void inside(const Schema& s, const json& c, const std::string& f, int n) {
   s.numbers(L0, f + ".L0", m, 0.0, kMaxCoordinate);
   for (std::size_t k = 0; k < m; ++k) s.positive(L0[k], Schema::item(f + ".L0", k), kMaxCoordinate);
   const std::size_t unknowns = std::size_t(3 * n) - m;
-  for (const char* key : {"u", "du_dx", "du_dy"}) s.numbers(c[key], f + "." + key, unknowns, -kMaxUnknown, kMaxUnknown);
+  for (const char* key : {"u", "du_dx", "du_dy", "du_dxx", "du_dxy", "du_dyy"}) s.numbers(c[key], f + "." + key, unknowns, -kMaxUnknown, kMaxUnknown);
   const json& radius = c["radius"];
   s.numbers(radius, f + ".radius", unknowns, 0.0, kMaxUnknown);
   for (std::size_t k = 0; k < unknowns; ++k)
@@ -96,11 +96,12 @@ void check_paving_schema(const json& j) {
   const Schema s("paving");
   if (!j.is_object() || !j.contains("schema") || j["schema"] != kPavingSchema)
     throw std::runtime_error(std::string("not a catena paving (schema is not ") + kPavingSchema + ")");
-  s.fields(j, "", {"schema", "robot", "cables", "slice", "window", "window_source", "min_cell", "areas", "cells", "timings",
+  s.fields(j, "", {"schema", "robot", "cables", "slice", "anchors", "window", "window_source", "min_cell", "areas", "cells", "timings",
                    "counts", "notes"});
   s.text(j["robot"], "robot");
   const int n = int(s.integer(j["cables"], "cables", 6, 64));
   check_slice(s, j["slice"], "slice");
+  check_anchors(s, j["anchors"], n);
   window(s, j["window"], "window");
   s.name<WindowSource>(j["window_source"], "window_source");
   s.positive(j["min_cell"], "min_cell", kMaxCoordinate);

@@ -28,6 +28,12 @@ void check_slice(const Schema& s, const json& sl, const std::string& f) {
   s.number(sl["step"], f + ".step", 0.0, 10.0);
 }
 
+void check_anchors(const Schema& s, const json& a, int n) {
+  s.array(a, "anchors");
+  if (a.size() != std::size_t(n)) s.fail("anchors", std::to_string(a.size()) + " points for " + std::to_string(n) + " cables");
+  for (std::size_t i = 0; i < a.size(); ++i) s.numbers(a[i], Schema::item("anchors", i), 3, -kMaxCoordinate, kMaxCoordinate);
+}
+
 void check_timings_counts_notes(const Schema& s, const json& j) {
   const json& timings = j["timings"];
   if (!timings.is_object()) s.fail("timings", "must be an object");
@@ -49,11 +55,7 @@ void check_report_schema(const json& j) {
 
   check_slice(s, j["slice"], "slice");
 
-  s.array(j["anchors"], "anchors");
-  if (j["anchors"].size() != std::size_t(n))
-    s.fail("anchors", std::to_string(j["anchors"].size()) + " points for " + std::to_string(n) + " cables");
-  for (std::size_t i = 0; i < j["anchors"].size(); ++i)
-    s.numbers(j["anchors"][i], Schema::item("anchors", i), 3, -kMaxCoordinate, kMaxCoordinate);
+  check_anchors(s, j["anchors"], n);
 
   // Ids first: references are checked against them.
   const auto ids = [&](const char* key) {

@@ -128,6 +128,8 @@ E get_name(const nlohmann::json& j, const std::string& what, const std::string& 
 
 // The slice object of a report or a paving (docs/report.md), at `field`.
 void check_slice(const Schema& s, const nlohmann::json& slice, const std::string& field);
+// The top-level "anchors" of a report or a paving: n points.
+void check_anchors(const Schema& s, const nlohmann::json& anchors, int n);
 // The top-level "timings" (seconds), "counts" and "notes" of a report or a paving.
 void check_timings_counts_notes(const Schema& s, const nlohmann::json& j);
 

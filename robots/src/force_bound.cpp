@@ -2,6 +2,8 @@
 #include "catena/robots/force_bound.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <limits>
 
 namespace catena {
@@ -62,6 +64,25 @@ bool cable_cannot_reach(const CdprModel& model, int i, const Interval& x, const 
   const Interval L(L_max);
   const Interval reach = c.ideal ? L : L * (1.0 + sqrt(sqr(Interval(T)) + sqr(T + c.w * L)) / c.EA0);
   return chord.lo() > reach.hi();
+}
+
+std::array<double, 4> equilibrium_window(const CdprModel& model) {
+  if (model.f_ext.x() != 0.0 || model.f_ext.y() != 0.0)
+    throw std::invalid_argument("the external force has a horizontal part: give the window (--window)");
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 4> w{inf, -inf, inf, -inf};
+  for (int i = 0; i < model.n(); ++i) {
+    const double px = model.A[i].x() - model.r[i].x(), py = model.A[i].y() - model.r[i].y();
+    w[0] = std::min(w[0], px);
+    w[1] = std::max(w[1], px);
+    w[2] = std::min(w[2], py);
+    w[3] = std::max(w[3], py);
+  }
+  w[0] = std::nextafter(w[0], -inf);
+  w[2] = std::nextafter(w[2], -inf);
+  w[1] = std::nextafter(w[1], inf);
+  w[3] = std::nextafter(w[3], inf);
+  return w;
 }
 
 }  // namespace catena

@@ -336,3 +336,52 @@ TEST(CliInput, AKilledRunLeavesNoTemporaryBehind) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliInput, PaveRefusesBadOptions) {
+  const Scratch s;
+  const std::string out = " -o " + (s / "p.json").string();
+  expect_input_error(catena("pave marionet-crane --window 1,0,0,1" + out), "--window must be x0,x1,y0,y1 with x0 < x1");
+  expect_input_error(catena("pave marionet-crane --window 1,2,3" + out), "--window must be x0,x1,y0,y1 in metres");
+  expect_input_error(catena("pave marionet-crane --window 0,1,0,nan" + out), "--window");
+  expect_input_error(catena("pave marionet-crane --min-cell 0" + out), "--min-cell must lie in (0, 10] m");
+  expect_input_error(catena("pave marionet-crane --min-cell nan" + out), "--min-cell");
+  expect_input_error(catena("pave marionet-crane --threads 0" + out), "--threads");
+  expect_input_error(catena("pave marionet-crane --T nan" + out), "--T");
+  expect_input_error(catena("pave cogiro-calibrated" + out), "catena pave handles robots of 6 cables");
+  expect_input_error(catena("pave marionet-crane -o /dev/null"), "not a regular file");
+  fs::create_directories(s / "out");
+  expect_input_error(catena("pave marionet-crane -o " + (s / "out").string()), "is a directory");
+  EXPECT_EQ(s.files(), std::vector<std::string>{"out"});
+}
+
+// A small paving around the start pose: verify proves it (exit 0), and refuses it (exit 1) when one
+// outside cell's direction is reversed; a paving whose cells no longer tile the window is bad input.
+TEST(CliInput, VerifyProvesAPavingAndRefusesATamperedOne) {
+  const Scratch s;
+  const std::string p = (s / "p.json").string();
+  const CliRun run = catena("-q pave marionet-crane --window 1.5,6.5,6,10 --min-cell 0.05 -o " + p);
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(catena("-q verify " + p).code, 0);
+  json d;
+  {
+    std::ifstream in(p);
+    d = json::parse(in);
+  }
+  bool flipped = false;
+  for (auto& c : d["cells"])
+    if (c["kind"] == "outside" && c["outside"]["reason"] == "equilibrium") {
+      for (auto& y : c["outside"]["y"]) y = -y.get<double>();
+      flipped = true;
+      break;
+    }
+  ASSERT_TRUE(flipped) << "no outside cell in the window";
+  write(s / "flipped.json", d.dump());
+  EXPECT_EQ(catena("-q verify " + (s / "flipped.json").string()).code, 1);
+  d["cells"].erase(d["cells"].begin());
+  write(s / "gap.json", d.dump());
+  expect_input_error(catena("verify " + (s / "gap.json").string()), "tile");
+}
+
+}  // namespace

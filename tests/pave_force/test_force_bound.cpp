@@ -113,7 +113,7 @@ TEST(ForceBound, ModelValueLiesInTheSectors) {
 // itself (up to the sampling), so a bound that is merely large does not pass.
 TEST(ForceBound, BoundsTheSampledMaximum) {
   const CdprModel& m = crane();
-  const auto win = catena::pave::derived_window(m, kZ);
+  const auto win = catena::equilibrium_window(m);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   int cells = 0;
@@ -131,7 +131,9 @@ TEST(ForceBound, BoundsTheSampledMaximum) {
       for (int b = 0; b <= kPoses; ++b)
         sampled = std::max(sampled, sampled_max(m, x0 + wx * a / kPoses, y0 + wy * b / kPoses, kZ, kT, dir));
     EXPECT_GE(bound, sampled) << "cell " << X << " x " << Y;
-    if (size == 0.0) EXPECT_LT(bound - sampled, 1e-4 * (1.0 + std::fabs(sampled))) << "point " << x0 << ", " << y0;
+    if (size == 0.0) {
+      EXPECT_LT(bound - sampled, 1e-4 * (1.0 + std::fabs(sampled))) << "point " << x0 << ", " << y0;
+    }
     ++cells;
   }
   EXPECT_EQ(cells, 60);
@@ -184,7 +186,7 @@ TEST(ForceBound, TensionAtBAboveAIsBounded) {
 // not proved outside, some poses are.
 TEST(ForceBound, AgreesWithTheCertifiedEnumeration) {
   const CdprModel& m = crane();
-  const auto win = catena::pave::derived_window(m, kZ);
+  const auto win = catena::equilibrium_window(m);
   EXPECT_FALSE(proves_outside(m, Interval(2.0), Interval(8.0), kZ, kT, false));
   EXPECT_FALSE(proves_outside(m, Interval(2.0), Interval(8.0), kZ, kT, true));
   int proven = 0, with_solutions = 0;
@@ -241,7 +243,7 @@ TEST(ForceBound, IdealTensionsAreNeverExcluded) {
 TEST(ForceBound, IdealMarginOfEightCables) {
   const CdprModel m(catena::load_robot(std::string(CATENA_SOURCE_DIR) + "/robots/cogiro-calibrated.json"));
   constexpr double T = 470.0;
-  const auto win = catena::pave::derived_window(m, kZ);
+  const auto win = catena::equilibrium_window(m);
   std::mt19937 rng(13);
   int balanced = 0, proven = 0;
   for (int a = 0; a < 9; ++a)
@@ -267,7 +269,7 @@ TEST(ForceBound, IdealMarginOfEightCables) {
 // (and the search finds a direction too).
 TEST(ForceBound, ProvesTheDerivedWindow) {
   const CdprModel& m = crane();
-  const auto win = catena::pave::derived_window(m, kZ);
+  const auto win = catena::equilibrium_window(m);
   const double eps = 1e-6, gap = 1e-3, c = 0.01;
   for (int k = 0; k <= 10; ++k) {
     const double ty = win[2] + (win[3] - win[2]) * k / 10, tx = win[0] + (win[1] - win[0]) * k / 10;
@@ -332,7 +334,7 @@ TEST(ForceBound, CableCannotReach) {
 // window, each pose searched under both tension forms.
 TEST(EquilibriumDirection, ManyCalls) {
   const CdprModel& m = crane();
-  const auto win = catena::pave::derived_window(m, kZ);
+  const auto win = catena::equilibrium_window(m);
   int found = 0;
   for (int a = 0; a < 40; ++a)
     for (int b = 0; b < 40; ++b) {

@@ -27,6 +27,7 @@ class Synthetic {
   explicit Synthetic(int cables, unsigned seed = 7) : rng_(seed) {
     p_.robot = "synthetic";
     p_.cables = cables;
+    for (int i = 0; i < cables; ++i) p_.anchors.push_back({double(i), -0.5 * i, 5.0 + 0.25 * i});
     p_.slice.z = 2.5;
     p_.slice.T = 505.25;
     p_.slice.L_max = cables > 6 ? 12.75 : 0.0;
@@ -91,6 +92,9 @@ class Synthetic {
         in.u = numbers(m, -500.0, 500.0);
         in.du_dx = numbers(m, -1e4, 1e4);
         in.du_dy = numbers(m, -1e4, 1e4);
+        in.du_dxx = numbers(m, -1e5, 1e5);
+        in.du_dxy = numbers(m, -1e5, 1e5);
+        in.du_dyy = numbers(m, -1e5, 1e5);
         in.radius = numbers(m, 1e-12, 1e-3);
         in.sheet = n > 6 ? 0 : (rng_() % 2 ? 1 : -1);
         if (p_.cells.size() % 5 == 0) {  // the doubles whose text is least obvious
@@ -145,6 +149,8 @@ void expect_same(const Paving& a, const Paving& b) {
   EXPECT_TRUE(same(a.slice.z, b.slice.z) && same(a.slice.orientation, b.slice.orientation) && same(a.slice.T, b.slice.T) &&
               same(a.slice.L_max, b.slice.L_max) && same(a.slice.h, b.slice.h) && a.slice.has_h == b.slice.has_h &&
               a.slice.model == b.slice.model && a.slice.tension == b.slice.tension);
+  ASSERT_EQ(a.anchors.size(), b.anchors.size());
+  for (std::size_t i = 0; i < a.anchors.size(); ++i) EXPECT_TRUE(same(a.anchors[i], b.anchors[i]));
   EXPECT_TRUE(same(a.window, b.window));
   EXPECT_EQ(a.window_source, b.window_source);
   EXPECT_TRUE(same(a.min_cell, b.min_cell));
@@ -161,7 +167,9 @@ void expect_same(const Paving& a, const Paving& b) {
     EXPECT_EQ(x.kind, y.kind);
     EXPECT_EQ(x.inside.fixed, y.inside.fixed);
     EXPECT_TRUE(same(x.inside.L0, y.inside.L0) && same(x.inside.u, y.inside.u) && same(x.inside.du_dx, y.inside.du_dx) &&
-                same(x.inside.du_dy, y.inside.du_dy) && same(x.inside.radius, y.inside.radius));
+                same(x.inside.du_dy, y.inside.du_dy) && same(x.inside.du_dxx, y.inside.du_dxx) &&
+                same(x.inside.du_dxy, y.inside.du_dxy) && same(x.inside.du_dyy, y.inside.du_dyy) &&
+                same(x.inside.radius, y.inside.radius));
     EXPECT_EQ(x.inside.sheet, y.inside.sheet);
     EXPECT_EQ(x.outside.reason, y.outside.reason);
     EXPECT_TRUE(same(x.outside.y, y.outside.y));
@@ -294,7 +302,7 @@ TEST(PavingJson, RefusesDocumentsOutsideTheSchema) {
   expect_refused(edit([&](json& j) { j["cells"][in].erase("inside"); }), f, "missing");
   expect_refused(edit([&](json& j) { j["cells"][in]["reason"] = "min-cell"; }), cell(in) + ".reason", "unknown field");
   expect_refused(edit([&](json& j) { j["cells"][in]["inside"]["extra"] = 0; }), f + ".extra", "unknown field");
-  for (const char* key : {"u", "du_dx", "du_dy", "radius"}) {
+  for (const char* key : {"u", "du_dx", "du_dy", "du_dxx", "du_dxy", "du_dyy", "radius"}) {
     expect_refused(edit([&](json& j) { j["cells"][in]["inside"][key].erase(17); }), f + "." + key, "17 numbers, expected 18");
     expect_refused(edit([&](json& j) { j["cells"][in]["inside"][key][3] = nullptr; }), f + "." + key + "[3]", "number");
     expect_refused(edit([&](json& j) { j["cells"][in]["inside"].erase(key); }), f + "." + key, "missing");

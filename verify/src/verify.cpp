@@ -29,14 +29,18 @@ const char* to_string(ItemKind k) {
 }
 
 Robot robot_for_report(const workspace::Report& report, const VerifyOptions& options) {
+  return robot_for_name(report.robot, options, "report");
+}
+
+Robot robot_for_name(const std::string& robot, const VerifyOptions& options, const std::string& what) {
   if (options.robot) return *options.robot;
   fs::path file = options.robot_file;
   if (file.empty()) {
-    std::string name = report.robot;
+    std::string name = robot;
     std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     file = fs::path(CATENA_ROBOTS_DIR) / (name + ".json");
     if (!fs::exists(file))
-      throw InputError("the report's robot '" + report.robot + "' has no shipped robot file (" + file.string() +
+      throw InputError("the " + what + "'s robot '" + robot + "' has no shipped robot file (" + file.string() +
                        "); give it with --robot");
   }
   if (!fs::exists(file)) throw InputError("robot file " + file.string() + " does not exist");
@@ -47,21 +51,26 @@ Robot robot_for_report(const workspace::Report& report, const VerifyOptions& opt
   }
 }
 
-CdprModel model_for_report(const workspace::Report& report, const Robot& robot_in) {
-  if (report.cables != robot_in.n())
-    throw InputError("the report has " + std::to_string(report.cables) + " cables and the robot file " +
+CdprModel model_for_report(const workspace::Report& report, const Robot& robot) {
+  return model_for_slice(report.slice, report.cables, report.anchors, robot, "report");
+}
+
+CdprModel model_for_slice(const workspace::Slice& s, int cables, const std::vector<std::array<double, 3>>& anchors,
+                          const Robot& robot_in, const std::string& what) {
+  if (cables != robot_in.n())
+    throw InputError("the " + what + " has " + std::to_string(cables) + " cables and the robot file " +
                      std::to_string(robot_in.n()));
-  if (report.cables != 6 && report.cables != 8)
-    throw InputError("verify handles reports of 6 or 8 cables, not " + std::to_string(report.cables));
-  if (report.anchors.size() != std::size_t(robot_in.n()))
-    throw InputError("the report's anchors do not match the robot file (count)");
+  if (cables != 6 && cables != 8)
+    throw InputError("verify handles " + what + "s of 6 or 8 cables, not " + std::to_string(cables));
+  if (anchors.size() != std::size_t(robot_in.n()))
+    throw InputError("the " + what + "'s anchors do not match the robot file (count)");
   for (int i = 0; i < robot_in.n(); ++i)
     for (int k = 0; k < 3; ++k)
-      if (!(std::fabs(report.anchors[i][k] - robot_in.A[i](k)) <= 1e-9 * (1.0 + std::fabs(robot_in.A[i](k)))))
-        throw InputError("the report's anchor A_" + std::to_string(i + 1) + " differs from the robot file " +
+      if (!(std::fabs(anchors[i][k] - robot_in.A[i](k)) <= 1e-9 * (1.0 + std::fabs(robot_in.A[i](k)))))
+        throw InputError("the " + what + "'s anchor A_" + std::to_string(i + 1) + " differs from the robot file " +
                          robot_in.file.string());
-  const workspace::Slice& s = report.slice;
-  if (!(std::isfinite(s.z) && std::isfinite(s.T) && s.T > 0.0)) throw InputError("report: slice z or T is not a finite positive number");
+  if (!(std::isfinite(s.z) && std::isfinite(s.T) && s.T > 0.0))
+    throw InputError(what + ": slice z or T is not a finite positive number");
   Robot robot = robot_in;
   if (s.model == workspace::CableModel::ideal)
     for (Cable& c : robot.cables) c.ideal = true;
@@ -71,7 +80,7 @@ CdprModel model_for_report(const workspace::Report& report, const Robot& robot_i
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R(r, c) = s.orientation[3 * r + c];
   if (!R.allFinite() || (R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9)
-    throw InputError("report: slice.orientation is not a rotation matrix");
+    throw InputError(what + ": slice.orientation is not a rotation matrix");
   m.R = R;
   for (int i = 0; i < m.n(); ++i) m.r[i] = R * m.b[i];
   m.m_ext = (R * m.com).cross(m.f_ext);

@@ -76,4 +76,31 @@ TraceOptions trace_options(const Robot& r, const TraceRequest& a) {
   return o;
 }
 
+// The slice as the report states it.
+Slice slice_of(const TraceOptions& opt, const CdprModel& model) {
+  Slice s;
+  s.z = opt.z;
+  const Eigen::Matrix3d R = model.R;
+  s.orientation.assign({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+  s.T = opt.T;
+  s.start_x = opt.start_x;
+  s.start_y = opt.start_y;
+  s.L_max = std::isfinite(opt.L_max) ? opt.L_max : 0.0;
+  s.has_h = std::isfinite(opt.h_min);
+  s.h = s.has_h ? opt.h_min : 0.0;
+  s.model = opt.ideal ? CableModel::ideal : CableModel::sagging;
+  s.tension = opt.exact_tension ? TensionForm::A : TensionForm::B;
+  s.certified = opt.certified;
+  s.step = opt.step;
+  return s;
+}
+
+// The robot with the slice's cable model (ideal cables when asked).
+Robot traced_robot(const Robot& robot, const TraceOptions& opt) {
+  Robot r = robot;
+  if (opt.ideal)
+    for (Cable& c : r.cables) c.ideal = true;
+  return r;
+}
+
 }  // namespace catena::workspace

@@ -1,11 +1,8 @@
 // The certified paving of a slice (report/paving.hpp, docs/paving.md):
 //
-//   derived_window(model, slice)  a window proven to contain the slice's workspace: with no
-//                        horizontal external force, every cable pulls the platform horizontally
-//                        towards its anchor (Fx_i > 0), so the horizontal forces balance only
-//                        when C lies in the convex hull of the points A_i - r_i; the window is
-//                        that hull's bounding box. Throws std::invalid_argument when the
-//                        external force has a horizontal part (then a window must be given).
+// The window, when none is given, is robots/force_bound.hpp's equilibrium_window: proven to
+// contain every pose where the platform can be in equilibrium.
+//
 //   pave(robot, slice, options)   the window cut by a quadtree into inside, outside and
 //                        undecided cells.
 #pragma once
@@ -23,15 +20,13 @@
 namespace catena::pave {
 
 struct PavingOptions {
-  std::optional<std::array<double, 4>> window;  // x0, x1, y0, y1; none: derived_window
+  std::optional<std::array<double, 4>> window;  // x0, x1, y0, y1; none: equilibrium_window
   double min_cell = 0.01;   // [m] cells are not split below this side
   long max_cells = 2'000'000;
   int threads = 1;
   std::function<void(const std::string& stage, const std::string& message)> progress;
   std::function<bool()> cancelled;  // polled between cells; true: stop, the rest undecided
 };
-
-std::array<double, 4> derived_window(const CdprModel& model, double z);
 
 // `slice`: the slice part of a trace's options (z, rpy, T, L_max, h_min, ideal, exact_tension).
 workspace::Paving pave(const Robot& robot, const workspace::TraceOptions& slice, const PavingOptions& options);

@@ -24,13 +24,15 @@ namespace catena::workspace {
 
 // The parametric Krawczyk certificate of an inside cell. The unknowns u are the IK unknowns q
 // (model.hpp layout) without the L0 of the `fixed` cables (n > 6: a particular solution with
-// n - 6 lengths fixed). Chord plane: c(x, y) = u + du_dx (x - xm) + du_dy (y - ym), (xm, ym) the
+// n - 6 lengths fixed). Chord: c(x, y) = u + du_dx hx + du_dy hy + du_dxx hx^2 / 2 + du_dxy hx hy +
+// du_dyy hy^2 / 2 with hx = x - xm, hy = y - ym, (xm, ym) the
 // cell's centre. For every pose of the cell the IK has exactly one zero in c + [-radius, radius].
 struct InsideCertificate {
   std::vector<int> fixed;      // 1-based cables whose L0 is fixed (empty for 6 cables)
   std::vector<double> L0;      // their unstrained lengths [m]
   std::vector<double> u;       // at the centre
   std::vector<double> du_dx, du_dy;
+  std::vector<double> du_dxx, du_dxy, du_dyy;
   std::vector<double> radius;  // per unknown
   int sheet = 0;               // sign of det J_q over the cell (6 cables), 0 otherwise
 };
@@ -53,7 +55,8 @@ struct Cell {
 struct Paving {
   std::string robot;
   int cables = 0;
-  Slice slice;                        // start pose, step and certified are not used
+  Slice slice;                        // the start pose seeds the search; step and certified are not used
+  std::vector<std::array<double, 3>> anchors;  // the A_i, as in a report
   std::array<double, 4> window{};     // x0, x1, y0, y1
   WindowSource window_source = WindowSource::derived;
   double min_cell = 0.0;              // [m]

@@ -10,6 +10,15 @@
 //   force_radius(model, i, h, T, tension_at_A)
 //                     T_i below: |F_i| <= T_i for every IK solution within the tension limit where
 //                     h_i lies in h.
+//   equilibrium_window(model)
+//                     x0, x1, y0, y1: the bounding box of the points A_i - r_i, which holds every
+//                     position where the horizontal forces balance (no horizontal external force;
+//                     throws std::invalid_argument otherwise). Horizontal equilibrium is
+//                     sum_i Fx_i u_i = f_ext,xy with u_i the horizontal unit vector from A_i to
+//                     B_i = C + r_i and Fx_i > 0; with f_ext,xy = 0 it says 0 = sum_i lambda_i
+//                     ((A_i - r_i) - C)_xy, lambda_i = Fx_i/d_i > 0, so C_xy is a convex
+//                     combination of the (A_i - r_i)_xy (a vertical cable, d_i = 0, puts C at
+//                     A_i - r_i itself). The box is widened by an ulp for the rounded differences.
 //   cable_cannot_reach(model, i, x, y, z, T, L_max)
 //                     true when the chord |B_i - A_i| exceeds, over the whole cell, the longest
 //                     that cable i with L0 <= L_max and the tension limit can stretch.
@@ -50,6 +59,8 @@ Interval force_radius(const CdprModel& model, int i, const Interval& h, double T
 
 double equilibrium_bound(const CdprModel& model, const Interval& x, const Interval& y, double z, double T,
                          bool tension_at_A, const std::array<double, 6>& dir);
+
+std::array<double, 4> equilibrium_window(const CdprModel& model);
 
 bool cable_cannot_reach(const CdprModel& model, int i, const Interval& x, const Interval& y, double z, double T,
                         double L_max);

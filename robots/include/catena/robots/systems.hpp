@@ -10,6 +10,8 @@
 //                        f = the 2n + 6 IK residuals. Square for k = n - 6: the paper's way to a
 //                        particular IK solution and its moves with a pair of fixed L0 (n = 8).
 //                        expand(x) -> q (3n), reduce(q) -> x.
+//   IkSliceFamily<n, k>  the same IK with the position's x and y as two more unknowns, last
+//                        (N = 3n - k + 2, M = 2n + 6, k = n - 6): the family of a paving cell.
 //   BorderSystem<n, k>   k leading constraints (Limit: tension / length / altitude of cable j)
 //                        with F = k - (n - 6) free pose coordinates:
 //                        x = (q, free coordinates), N = 3n + F, M = 2n + 6 + k;
@@ -140,6 +142,44 @@ struct IkFixedSystem {
       return cable_hessian_rows(*model, i, {q[3 * i], q[3 * i + 1], q[3 * i + 2], Interval(C.x()),
                                             Interval(C.y()), Interval(C.z())},
                                 {w[3 * i], w[3 * i + 1], w[3 * i + 2], 0.0, 0.0, 0.0});
+    }, out.data());
+  }
+};
+
+// The IK over a slice: x = (u, x, y), u the unknowns of IkFixedSystem<n, k> (q without the k
+// fixed lengths), then the position's x and y (z from C): N = 3n - k + 2, M = 2n + 6. The
+// family of a paving cell (solvers/parametric_krawczyk.hpp: the parameters are the last two).
+template <int n, int k>
+struct IkSliceFamily {
+  static constexpr int N = 3 * n - k + 2;
+  static constexpr int M = 2 * n + 6;
+  static_assert(N == M + 2, "IkSliceFamily: k = n - 6 fixed lengths make the IK square in u");
+
+  IkFixedSystem<n, k> ik;
+
+  IkSliceFamily() = default;
+  IkSliceFamily(const CdprModel& m, double z, const std::array<int, k>& cables, const std::array<double, k>& lengths)
+      : ik(m, Eigen::Vector3d(0.0, 0.0, z), cables, lengths) {}
+
+  template <class T>
+  void operator()(const std::array<T, N>& x, std::array<T, M>& f) const {
+    std::array<T, N - 2> u;
+    for (int i = 0; i < N - 2; ++i) u[i] = x[i];
+    const std::array<T, 3 * n> q = ik.expand(u);
+    ik.model->ik_residuals(q.data(), x[N - 2], x[N - 1], T(ik.C.z()), f.data());
+  }
+
+  void hessian_row_bounds(const std::array<Interval, N>& X, const std::array<double, N>& d,
+                          std::array<double, M>& out) const {
+    std::array<Interval, N - 2> U;
+    for (int i = 0; i < N - 2; ++i) U[i] = X[i];
+    const std::array<Interval, 3 * n> q = ik.expand(U);
+    std::array<double, 3 * n> w{};  // 0 for the fixed lengths
+    for (int u = 0; u < N - 2; ++u) w[ik.q_index(u)] = d[u];
+    const Interval z(ik.C.z());
+    ik_hessian_rows(*ik.model, [&](int i) {
+      return cable_hessian_rows(*ik.model, i, {q[3 * i], q[3 * i + 1], q[3 * i + 2], X[N - 2], X[N - 1], z},
+                                {w[3 * i], w[3 * i + 1], w[3 * i + 2], d[N - 2], d[N - 1], 0.0});
     }, out.data());
   }
 };

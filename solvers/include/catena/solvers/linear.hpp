@@ -99,4 +99,30 @@ class IntervalLinear {
   double theta_ = 2.0;
 };
 
+// The sign of det A for a double matrix A, proven: Gaussian elimination in interval arithmetic
+// with partial pivoting (largest magnitude); none when a pivot's enclosure contains 0.
+template <int N>
+std::optional<int> determinant_sign(const Eigen::Matrix<double, N, N>& A) {
+  IMat<Interval, N, N> U;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) U[i][j] = Interval(A(i, j));
+  int sign = 1;
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    for (int i = k + 1; i < N; ++i)
+      if (mig(U[i][k]) > mig(U[p][k])) p = i;
+    if (!(mig(U[p][k]) > 0.0)) return std::nullopt;
+    if (p != k) {
+      std::swap(U[p], U[k]);
+      sign = -sign;
+    }
+    if (U[k][k].hi() < 0.0) sign = -sign;
+    for (int i = k + 1; i < N; ++i) {
+      const Interval l = U[i][k] / U[k][k];
+      for (int j = k + 1; j < N; ++j) U[i][j] -= l * U[k][j];
+    }
+  }
+  return sign;
+}
+
 }  // namespace catena

@@ -135,8 +135,13 @@ struct VerificationResult {
 // The model of the report's slice, rebuilt from the robot (checks that the robot matches the
 // report: cable count and anchors). Throws InputError.
 CdprModel model_for_report(const workspace::Report& report, const Robot& robot);
+// The same from a slice, its cable count and anchors (`what` names the file in messages).
+CdprModel model_for_slice(const workspace::Slice& slice, int cables, const std::vector<std::array<double, 3>>& anchors,
+                          const Robot& robot, const std::string& what);
 // robots/<lower-case name>.json, or the given file; throws InputError.
 Robot robot_for_report(const workspace::Report& report, const VerifyOptions& options);
+// The same for a file (`what`: report, paving) that names its robot `name`.
+Robot robot_for_name(const std::string& name, const VerifyOptions& options, const std::string& what);
 
 VerificationResult verify_report(const workspace::Report& report, const VerifyOptions& options = {});
 

@@ -48,6 +48,11 @@ struct TraceOptions {
   std::function<bool()> cancelled;
 };
 
+// The slice as a report states it, and the robot with the slice's cable model (ideal cables
+// when asked): what the tracer and the paving (pave/) both start from.
+Slice slice_of(const TraceOptions& opt, const CdprModel& model);
+Robot traced_robot(const Robot& robot, const TraceOptions& opt);
+
 // Throws std::invalid_argument (one line) when the start pose is not in the workspace.
 Report trace(const Robot& robot, const TraceOptions& opt);
 

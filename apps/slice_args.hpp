@@ -1,0 +1,25 @@
+// The options that name a slice (altitude, tension limit, orientation, limits, cable model), as
+// `catena trace` and `catena pave` both take them, and their conversion to a TraceRequest.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "catena/workspace/trace_request.hpp"
+
+namespace catena::app {
+
+struct SliceArgs {
+  // Not given: the robot file's value (L_max, h: none when the file has none, or with --no-lmax, --no-hmin).
+  std::optional<double> z, T, lmax, hmin;
+  std::string start, rpy;
+  bool ideal = false, exact = false, no_lmax = false, no_hmin = false;
+};
+
+void add_slice_options(CLI::App& sub, SliceArgs& a);
+
+// The request of these options; InputError for a malformed --start or --rpy.
+workspace::TraceRequest slice_request(const SliceArgs& a);
+
+}  // namespace catena::app
