@@ -54,7 +54,7 @@ namespace fs = std::filesystem;
 using catena::app::InputError;
 
 struct PlotArgs {
-  std::string report, output, title, compare, zoom;
+  std::string report, output, title, compare, zoom, paving;
   bool no_regions = false;
   int probes = -1;  // Fig. 3: the probes of this crossing
 };
@@ -73,6 +73,14 @@ int run_plot_command(const PlotArgs& a) {
   if (!a.compare.empty()) args.insert(args.end(), {"--compare", a.compare});
   if (!a.zoom.empty()) args.push_back("--zoom=" + a.zoom);  // "=" keeps a negative first bound from reading as an option
   if (a.no_regions) args.push_back("--no-regions");
+  if (!a.paving.empty()) {
+    const catena::workspace::Paving p = catena::app::read_paving(a.paving);
+    const auto& s = rep.slice;
+    if (p.robot != rep.robot || p.slice.z != s.z || p.slice.T != s.T || p.slice.orientation != s.orientation ||
+        p.slice.model != s.model)
+      throw InputError("--paving " + a.paving + ": a paving of another slice than " + a.report + "'s");
+    args.insert(args.end(), {"--paving", a.paving});
+  }
   if (a.probes >= 0) args.insert(args.end(), {"--probes", std::to_string(a.probes)});
   catena::app::run_plot(args);
   catena::app::commit({{&out, std::nullopt}});
@@ -91,6 +99,7 @@ const bool registered = catena::app::register_command(
        sub.add_option("--zoom", a->zoom, "xmin,xmax,ymin,ymax");
        sub.add_flag("--no-regions", a->no_regions, "arcs only");
        sub.add_option("--probes", a->probes, "Fig. 3: H_j along the axes from crossing K");
+       sub.add_option("--paving", a->paving, "a paving of the same slice (catena pave): its cells under the arcs");
        return [a] { return run_plot_command(*a); };
      }});
 

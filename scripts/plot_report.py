@@ -6,7 +6,7 @@ overview beside it. Axes in metres.
 
 usage: plot_report.py REPORT.json -o FIG.(png|svg|pdf) [--title T] [--compare OTHER.json]
        [--label-a A] [--label-b B] [--zoom xmin,xmax,ymin,ymax] [--no-regions] [--region-branch K]
-       [--arcs first|all] [--no-anchors] [--also svg,pdf]
+       [--arcs first|all] [--no-anchors] [--paving PAVING.json] [--also svg,pdf]
        plot_report.py REPORT.json -o FIG --probes K   (Fig. 3: H_j / T^2 along x+, x-, y+, y- from
        crossing K, on the IK solution of each of its two arcs, for the leading cables of both arcs)
 """
@@ -82,6 +82,7 @@ def main():
     ap.add_argument("--no-anchors", action="store_true")
     ap.add_argument("--probes", type=int, help="Fig. 3: the probes of crossing K")
     ap.add_argument("--also", help="other formats to save the figure in, beside -o: svg,pdf")
+    ap.add_argument("--paving", help="a paving of the slice (catena pave): its cells under the arcs")
     args = ap.parse_args()
 
     rep = load(args.report)
@@ -93,7 +94,8 @@ def main():
     compare = load(args.compare) if args.compare else None
     fg.plot_report(rep, args.output, title=args.title, compare=compare,
                    names=(args.label_a or "A", args.label_b or "B"), zoom=zoom, regions=not args.no_regions,
-                   region_branch=args.region_branch, arcs=args.arcs, anchors=not args.no_anchors, formats=formats)
+                   region_branch=args.region_branch, arcs=args.arcs, anchors=not args.no_anchors, formats=formats,
+                   paving=args.paving)
 
 
 if __name__ == "__main__":

@@ -340,18 +340,53 @@ def default_title(rep):
     return f"{rep['robot']}: z = {s['z']:g} m, T = {s['T']:g} N ({s['model']}, {mode})"
 
 
+def as_paving(paving):
+    """A paving (docs/paving.md) as the dict of its JSON form: a dict or a file path."""
+    if isinstance(paving, dict):
+        return paving
+    with open(paving) as f:
+        p = json.load(f)
+    if not str(p.get("schema", "")).startswith("catena-paving/"):
+        raise ValueError(f"{paving} is not a catena paving")
+    return p
+
+
+PAVING_COLOURS = {"inside": "#b8e0b0", "outside": "#e4e4e4", "undecided": "#f4a582"}
+
+
+def draw_paving(ax, paving, view):
+    """The cells of a paving (docs/paving.md) under the arcs: inside, outside and undecided in three
+    colours, so that a reader sees where the proof is thin. Only the cells that meet the view."""
+    from matplotlib.collections import PolyCollection
+    x0, x1, y0, y1 = view
+    by_kind = {k: [] for k in PAVING_COLOURS}
+    for c in paving["cells"]:
+        a, b, c0, c1 = c["box"]
+        if b < x0 or a > x1 or c1 < y0 or c0 > y1:
+            continue
+        by_kind[c["kind"]].append([(a, c0), (b, c0), (b, c1), (a, c1)])
+    areas = paving["areas"]
+    for kind, polys in by_kind.items():
+        if polys:
+            ax.add_collection(PolyCollection(polys, facecolors=PAVING_COLOURS[kind], edgecolors="none", zorder=0,
+                                             label=f"{kind} cells ({areas[kind]:.3g} m$^2$ in all)"))
+
+
 def plot_report(report, output=None, *, title=None, compare=None, names=None, zoom=None, regions=True,
-                region_branch=None, arcs="all", anchors=True, formats=()):
+                region_branch=None, arcs="all", anchors=True, formats=(), paving=None):
     """Draws a report (or two: compare=) and saves it to output (.png, .svg, .pdf; and to the
     same name with each suffix in formats). Returns the matplotlib figure.
 
     zoom=(x0, x1, y0, y1) replaces the view that fits the workspace; anchors=False leaves out
-    the overview of the anchor frame."""
+    the overview of the anchor frame; paving= (a paving of the same slice, docs/paving.md) draws
+    its cells under the arcs."""
     rep = as_dict(report)
     reps = [rep] + ([as_dict(compare)] if compare is not None else [])
     view = tuple(zoom) if zoom else workspace_bounds(reps)
     fig, ax, over, legend_ax = figure(view, side=True)
     set_view(ax, view)
+    if paving is not None:
+        draw_paving(ax, as_paving(paving), ax_view(ax))
     labels = Labels()
     if compare is not None:
         na, nb = names or ("A", "B")

@@ -382,6 +382,16 @@ TEST(CliInput, VerifyProvesAPavingAndRefusesATamperedOne) {
   d["cells"].erase(d["cells"].begin());
   write(s / "gap.json", d.dump());
   expect_input_error(catena("verify " + (s / "gap.json").string()), "tile");
+  // Drawn under the arcs of its slice's trace; a trace of another slice is refused.
+  const std::string t = (s / "t.json").string();
+  ASSERT_EQ(catena("-q trace marionet-crane --no-regions -o " + t).code, 0);
+  const CliRun plot = catena("-q plot " + t + " --paving " + p + " -o " + (s / "t.png").string());
+  EXPECT_EQ(plot.code, 0) << plot.err;
+  EXPECT_TRUE(fs::exists(s / "t.png"));
+  const std::string t520 = (s / "t520.json").string();
+  ASSERT_EQ(catena("-q trace marionet-crane --T 520 --no-regions --no-singular -o " + t520).code, 0);
+  expect_input_error(catena("plot " + t520 + " --paving " + p + " -o " + (s / "u.png").string()),
+                     "a paving of another slice");
 }
 
 }  // namespace
