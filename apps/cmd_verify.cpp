@@ -17,13 +17,18 @@
 
 namespace catena::app {
 
-catena::workspace::Report read_report(const std::string& path) {
-  std::string text;
+namespace {
+std::string read_text(const std::string& path) {
   try {
-    text = catena::io::read_input_file(path, std::size_t(1) << 30);
+    return catena::io::read_input_file(path, std::size_t(1) << 30);
   } catch (const catena::io::InputFileError& e) {
     throw InputError(e.what());
   }
+}
+}  // namespace
+
+catena::workspace::Report read_report(const std::string& path) {
+  const std::string text = read_text(path);
   try {
     return catena::workspace::report_from_json_text(text);
   } catch (const std::exception& e) {
@@ -31,24 +36,11 @@ catena::workspace::Report read_report(const std::string& path) {
   }
 }
 
-bool is_paving(const std::string& path) {
-  std::string text;
-  try {
-    text = catena::io::read_input_file(path, std::size_t(1) << 30);
-  } catch (const catena::io::InputFileError& e) {
-    throw InputError(e.what());
-  }
-  // A report never names the paving's schema; a file that is neither is left to the report reader.
-  return text.find("\"catena-paving/") != std::string::npos;
-}
+// A report never names the paving's schema; a file that is neither is left to the report reader.
+bool is_paving(const std::string& path) { return read_text(path).find("\"catena-paving/") != std::string::npos; }
 
 catena::workspace::Paving read_paving(const std::string& path) {
-  std::string text;
-  try {
-    text = catena::io::read_input_file(path, std::size_t(1) << 30);
-  } catch (const catena::io::InputFileError& e) {
-    throw InputError(e.what());
-  }
+  const std::string text = read_text(path);
   try {
     return catena::workspace::paving_from_json_text(text);
   } catch (const std::exception& e) {

@@ -92,8 +92,8 @@ class Paver {
     return u;
   }
 
-  // du/dp = -J_u^-1 J_p at (u, x, y).
-  std::optional<Slope> slope_at(double x, double y, const U& u) const {
+  // The family's Jacobian (M x (M + 2)) at (u, x, y).
+  Eigen::Matrix<double, M, M + 2> jacobian_at(double x, double y, const U& u) const {
     std::array<double, M + 2> w;
     std::copy(u.begin(), u.end(), w.begin());
     w[M] = x;
@@ -101,6 +101,12 @@ class Paver {
     Eigen::Matrix<double, M, 1> f;
     Eigen::Matrix<double, M, M + 2> J;
     evaluate_with_jacobian(fam_, w, f, J);
+    return J;
+  }
+
+  // du/dp = -J_u^-1 J_p at (u, x, y).
+  std::optional<Slope> slope_at(double x, double y, const U& u) const {
+    const Eigen::Matrix<double, M, M + 2> J = jacobian_at(x, y, u);
     const Eigen::Matrix<double, M, M> Ju = J.template leftCols<M>();
     Eigen::FullPivLU<Eigen::Matrix<double, M, M>> lu(Ju);
     if (!lu.isInvertible()) return std::nullopt;
@@ -124,14 +130,7 @@ class Paver {
     }
     std::array<D2, M> f;
     fam_(w, f);
-    std::array<double, M + 2> w0;
-    std::copy(u.begin(), u.end(), w0.begin());
-    w0[M] = x;
-    w0[M + 1] = y;
-    Eigen::Matrix<double, M, 1> f0;
-    Eigen::Matrix<double, M, M + 2> J;
-    evaluate_with_jacobian(fam_, w0, f0, J);
-    const Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(J.template leftCols<M>());
+    const Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(jacobian_at(x, y, u).template leftCols<M>());
     Curv H{};
     for (const auto& [j, k] : {std::pair{0, 0}, {0, 1}, {1, 1}}) {
       Eigen::Matrix<double, M, 1> r;
