@@ -1,10 +1,11 @@
 // The certified paving of a slice (report/paving.hpp, docs/paving.md):
 //
-// The window, when none is given, is robots/force_bound.hpp's equilibrium_window: proven to
-// contain every pose where the platform can be in equilibrium.
-//
-//   pave(robot, slice, options)   the window cut by a quadtree into inside, outside and
-//                        undecided cells.
+//   pave(robot, slice, options)  the window cut by a quadtree into cells proven inside or outside
+//                                the workspace, or undecided; every cell's certificate is the one
+//                                verify re-proves (verify/cell_proof.hpp). The window, when none
+//                                is given, is robots/force_bound.hpp's equilibrium_window, proven
+//                                to contain every pose where the platform can be in equilibrium.
+//                                Robots of 6 cables; throws std::invalid_argument for bad options.
 #pragma once
 
 #include <array>
