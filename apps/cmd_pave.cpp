@@ -30,15 +30,7 @@ int run_pave(const PaveArgs& a) {
   }
   if (robot.n() != 6) throw InputError("catena pave handles robots of 6 cables (" + robot.name + " has " + std::to_string(robot.n()) + ")");
   catena::pave::PavingOptions po;
-  if (!a.window.empty()) {
-    std::istringstream is(a.window);
-    std::array<double, 4> w;
-    char c1, c2, c3;
-    const bool parsed = bool(is >> w[0] >> c1 >> w[1] >> c2 >> w[2] >> c3 >> w[3]) && c1 == ',' && c2 == ',' && c3 == ',';
-    if (!parsed || !(is >> std::ws).eof())
-      throw InputError("--window must be x0,x1,y0,y1 in metres (got '" + a.window + "')");
-    po.window = w;
-  }
+  if (!a.window.empty()) po.window = catena::app::parse_numbers<4>(a.window, "--window", "x0,x1,y0,y1 in metres");
   po.min_cell = a.min_cell;
   po.threads = a.threads;
   po.progress = [](const std::string& stage, const std::string& msg) { catena::app::progress(stage, msg); };

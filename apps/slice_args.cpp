@@ -20,28 +20,28 @@ void add_slice_options(CLI::App& sub, SliceArgs& a) {
   sub.add_flag("--exact-tension", a.exact, "bound the tension at the upper end A, not the paper's H_j");
 }
 
+template <std::size_t K>
+std::array<double, K> parse_numbers(const std::string& text, const std::string& option, const std::string& form) {
+  std::istringstream is(text);
+  std::array<double, K> v;
+  bool parsed = true;
+  for (std::size_t k = 0; k < K && parsed; ++k) {
+    char comma = ',';
+    parsed = bool(is >> v[k]) && (k + 1 == K || (is >> comma && comma == ','));
+  }
+  if (!parsed || !(is >> std::ws).eof()) throw InputError(option + " must be " + form + " (got '" + text + "')");
+  return v;
+}
+template std::array<double, 2> parse_numbers<2>(const std::string&, const std::string&, const std::string&);
+template std::array<double, 3> parse_numbers<3>(const std::string&, const std::string&, const std::string&);
+template std::array<double, 4> parse_numbers<4>(const std::string&, const std::string&, const std::string&);
+
 workspace::TraceRequest slice_request(const SliceArgs& a) {
   workspace::TraceRequest q;
   q.z = a.z;
   q.T = a.T;
-  if (!a.start.empty()) {
-    std::istringstream is(a.start);
-    double x, y;
-    char comma;
-    const bool parsed = bool(is >> x >> comma >> y) && comma == ',';
-    if (!parsed || !(is >> std::ws).eof())
-      throw InputError("--start must be x,y (got '" + a.start + "')");
-    q.start = {x, y};
-  }
-  if (!a.rpy.empty()) {
-    std::istringstream is(a.rpy);
-    std::array<double, 3> v;
-    char c1, c2;
-    const bool parsed = bool(is >> v[0] >> c1 >> v[1] >> c2 >> v[2]) && c1 == ',' && c2 == ',';
-    if (!parsed || !(is >> std::ws).eof())
-      throw InputError("--rpy must be roll,pitch,yaw in degrees (got '" + a.rpy + "')");
-    q.rpy_deg = v;
-  }
+  if (!a.start.empty()) q.start = parse_numbers<2>(a.start, "--start", "x,y");
+  if (!a.rpy.empty()) q.rpy_deg = parse_numbers<3>(a.rpy, "--rpy", "roll,pitch,yaw in degrees");
   q.L_max = a.lmax;
   q.h_min = a.hmin;
   q.no_L_max = a.no_lmax;

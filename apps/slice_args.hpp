@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <optional>
 #include <string>
 
@@ -21,5 +22,10 @@ void add_slice_options(CLI::App& sub, SliceArgs& a);
 
 // The request of these options; InputError for a malformed --start or --rpy.
 workspace::TraceRequest slice_request(const SliceArgs& a);
+
+// K comma-separated numbers (an option's value, e.g. --start x,y); InputError "OPTION must be FORM
+// (got 'TEXT')" otherwise.
+template <std::size_t K>
+std::array<double, K> parse_numbers(const std::string& text, const std::string& option, const std::string& form);
 
 }  // namespace catena::app

@@ -295,7 +295,6 @@ class Paver {
     return d;
   }
 
-  const CdprModel& model() const { return model_; }
   const workspace::Slice& slice() const { return slice_; }
 
  private:

@@ -58,8 +58,9 @@ enum class OutsideReason { equilibrium, length };
 
 // Why an undecided cell is undecided.
 //   min_cell:   at the minimal cell size, neither proof succeeded;
-//   no_solution: no IK solution was found at the centre and the relaxation does not exclude it
-//               (a smaller cell would not help the tests this paving runs);
+//   no_solution: a small cell (at most 16 minimal cells) that no admissible IK solution is near
+//               and whose centre the relaxation does not exclude (a smaller cell would not help
+//               the tests this paving runs);
 //   max_cells:  the cell budget ran out before the cell was processed;
 //   cancelled:  the run was cancelled before the cell was processed.
 enum class UndecidedReason { min_cell, no_solution, max_cells, cancelled };

@@ -4,7 +4,7 @@
 //
 // W = {(x, y) : some IK solution with L0 <= L_max satisfies every constraint of the slice}, over
 // all IK branches. Inside: for every pose of the cell an IK solution is proven (parametric
-// Krawczyk around the cell's chord plane) and every slice constraint holds strictly over its
+// Krawczyk around the cell's chord) and every slice constraint holds strictly over its
 // enclosure. Outside: for every pose of the cell no force system of cables in their vertical
 // planes balances the platform within the tension limit (a dual wrench direction y), or a cable
 // cannot reach. Undecided: neither, with the reason; never dropped.
