@@ -3,6 +3,7 @@
 add_library(catena_pave STATIC
   src/pave.cpp
   src/equilibrium_direction.cpp
+  src/undecided_reach.cpp
 )
 add_library(catena::pave ALIAS catena_pave)
 target_include_directories(catena_pave PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,8 +9,10 @@
 #include <string>
 
 #include "catena/pave/pave.hpp"
+#include "catena/pave/undecided_reach.hpp"
 #include "catena/verify/paving.hpp"
 #include "catena/workspace/trace_request.hpp"
+#include "catena/workspace/tracer.hpp"
 
 int main() {
   using namespace catena;
@@ -38,6 +40,13 @@ int main() {
                 best.counts.at("cells_outside"), best.counts.at("cells_undecided"), best.inside_area, best.outside_area,
                 best.undecided_area, best.timings.at("seeds"), t, base / t);
     last = std::move(best);
+  }
+  // What is left to prove: the undecided cells against the traced border.
+  const workspace::Report report = workspace::trace(r, slice);
+  for (double within : {0.01, 0.1}) {
+    const pave::UndecidedReach u = pave::undecided_reach(last, report.arcs, within);
+    std::printf("undecided cells: up to %.3f m from the traced arcs; %.4f m^2 farther than %g m\n", u.reach,
+                u.area_beyond, within);
   }
   for (int threads : {1, 2}) {
     verify::VerifyOptions vo;
