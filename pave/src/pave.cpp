@@ -183,9 +183,11 @@ class Paver {
     const Box<Interval, 2> Pb = {Interval(c.x0, c.x1), Interval(c.y0, c.y1)};
     U R;
     for (int i = 0; i < M; ++i) R[i] = 1e-12 * (1.0 + std::fabs(u[i]));
+    // Y, |Y Phi| and I - Y Jc do not depend on R: computed once for the search of R.
+    const auto prep = parametric_prepare<Interval, IkSliceFamily<n, 0>, 2>(fam_, u, G, H, p0, Pb, verify::kResidualSplits);
+    if (prep.outcome != ParametricOutcome::certified) return std::nullopt;
     for (int it = 0; it < 8; ++it) {
-      const auto cert = parametric_krawczyk<Interval, IkSliceFamily<n, 0>, 2>(fam_, u, G, H, p0, Pb, R,
-                                                                            verify::kResidualSplits);
+      const auto cert = parametric_test(fam_, prep, R);
       if (cert.outcome == ParametricOutcome::certified) {
         workspace::InsideCertificate ic;
         ic.u.assign(u.begin(), u.end());

@@ -82,15 +82,29 @@ I chord_slope(const std::array<std::array<double, P>, M>& G, const Curvature<M, 
   return s;
 }
 
+// What the test computes before it knows R: Y, |Y Phi| and I - Y Jc depend on the chord and the
+// parameter box only. A caller that searches for the smallest R that contracts prepares once and
+// tests each R (parametric_test); parametric_krawczyk does both.
+template <class I, int M, int P>
+struct ParametricPreparation {
+  ParametricOutcome outcome = ParametricOutcome::singular;  // certified: ready for parametric_test
+  Eigen::Matrix<double, M, M> Y = Eigen::Matrix<double, M, M>::Zero();
+  std::array<double, M> yphi{};
+  IMat<I, M, M> C{};  // I - Y Jc
+  Box<I, M> c{};      // the chord over Pb
+  Box<I, P> Pb{};
+};
+
 template <class I, System Fam, int P>
   requires(Fam::N == Fam::M + P)
-ParametricCertificate<I, Fam::M, P> parametric_krawczyk(const Fam& fam, const std::array<double, Fam::M>& u0,
-                                                        const std::array<std::array<double, P>, Fam::M>& G,
-                                                        const Curvature<Fam::M, P>& H,
-                                                        const std::array<double, P>& p0, const Box<I, P>& Pb,
-                                                        const std::array<double, Fam::M>& R, int splits = 1) {
+ParametricPreparation<I, Fam::M, P> parametric_prepare(const Fam& fam, const std::array<double, Fam::M>& u0,
+                                                       const std::array<std::array<double, P>, Fam::M>& G,
+                                                       const Curvature<Fam::M, P>& H,
+                                                       const std::array<double, P>& p0, const Box<I, P>& Pb,
+                                                       int splits = 1) {
   constexpr int M = Fam::M, N = Fam::N;
-  ParametricCertificate<I, M, P> r;
+  ParametricPreparation<I, M, P> r;
+  r.Pb = Pb;
   std::array<double, N> w0;
   for (int i = 0; i < M; ++i) w0[i] = u0[i];
   for (int j = 0; j < P; ++j) w0[M + j] = p0[j];
@@ -208,6 +222,26 @@ ParametricCertificate<I, Fam::M, P> parametric_krawczyk(const Fam& fam, const st
         return r;
       }
   }
+  r.C = identity_minus(*Y, Jc);
+  r.c = c;
+  r.outcome = ParametricOutcome::certified;
+  return r;
+}
+
+// The test for one R, after parametric_prepare (outcome certified).
+template <class I, System Fam, int P>
+  requires(Fam::N == Fam::M + P)
+ParametricCertificate<I, Fam::M, P> parametric_test(const Fam& fam, const ParametricPreparation<I, Fam::M, P>& prep,
+                                                    const std::array<double, Fam::M>& R) {
+  constexpr int M = Fam::M, N = Fam::N;
+  ParametricCertificate<I, M, P> r;
+  r.outcome = prep.outcome;
+  if (prep.outcome != ParametricOutcome::certified) return r;
+  r.Y = prep.Y;
+  r.yphi = prep.yphi;
+  const auto Y = &prep.Y;
+  const Box<I, M>& c = prep.c;
+  const Box<I, P>& Pb = prep.Pb;
   Box<I, N> W;
   for (int i = 0; i < M; ++i) W[i] = c[i] + I(-R[i], R[i]);
   for (int j = 0; j < P; ++j) W[M + j] = Pb[j];
@@ -221,7 +255,7 @@ ParametricCertificate<I, Fam::M, P> parametric_krawczyk(const Fam& fam, const st
       return r;
     }
 
-  const IMat<I, M, M> C = identity_minus(*Y, Jc);
+  const IMat<I, M, M>& C = prep.C;
   bool contracts = true;
   for (int i = 0; i < M; ++i) {
     I s = I(-r.yphi[i], r.yphi[i]);
@@ -240,6 +274,16 @@ ParametricCertificate<I, Fam::M, P> parametric_krawczyk(const Fam& fam, const st
   for (int i = 0; i < M; ++i) r.enclosure[i] = c[i] + I(-r.b[i], r.b[i]);
   r.outcome = ParametricOutcome::certified;
   return r;
+}
+
+template <class I, System Fam, int P>
+  requires(Fam::N == Fam::M + P)
+ParametricCertificate<I, Fam::M, P> parametric_krawczyk(const Fam& fam, const std::array<double, Fam::M>& u0,
+                                                        const std::array<std::array<double, P>, Fam::M>& G,
+                                                        const Curvature<Fam::M, P>& H,
+                                                        const std::array<double, P>& p0, const Box<I, P>& Pb,
+                                                        const std::array<double, Fam::M>& R, int splits = 1) {
+  return parametric_test(fam, parametric_prepare<I, Fam, P>(fam, u0, G, H, p0, Pb, splits), R);
 }
 
 }  // namespace catena
