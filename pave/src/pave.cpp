@@ -1,5 +1,6 @@
-// The paving's search (pave.hpp): a quadtree over the window, each cell decided by the proofs of
-// verify/cell_proof.hpp from a certificate built here.
+// The paving's search (pave.hpp): a quadtree over the window, each cell decided by the proofs
+// verify runs again (verify/cell_proof.hpp), on a certificate built here: the parametric Krawczyk
+// test and admissible_over for inside cells, the bounds of robots/force_bound.hpp for outside ones.
 //
 // Per cell, in order:
 //  1. outside: a cable that cannot reach, or a wrench direction (the parent's, else one found at
@@ -202,6 +203,9 @@ class Paver {
         const auto s = determinant_sign<M>(cert.Y);
         if (!s) return std::nullopt;
         ic.sheet = *s;
+        // The constraints over the zeros' enclosure: verify's own check, on this test's enclosure.
+        const std::array<Interval, 3 * n> q = fam_.ik.expand(cert.enclosure);
+        if (!verify::admissible_over(model_, slice_, cons_, q.data()).proven) return std::nullopt;
         return ic;
       }
       if (cert.outcome != ParametricOutcome::no_contraction) return std::nullopt;
@@ -273,13 +277,9 @@ class Paver {
           if (margin(predict(u, *G, H, sx * hx, sy * hy)) > -0.01) hopeful = true;
       if (!(margin(u) > 0.0)) continue;
       if (auto ic = inside(c, u, *G, H)) {
-        Cell trial = c;
-        trial.kind = CellKind::inside;
-        trial.inside = std::move(*ic);
-        if (verify::prove_inside(model_, slice_, cons_, trial).proven) {
-          c = std::move(trial);
-          return d;
-        }
+        c.kind = CellKind::inside;
+        c.inside = std::move(*ic);
+        return d;
       }
     }
 

@@ -52,18 +52,7 @@ CellProof inside_n(const CdprModel& model, const workspace::Slice& slice,
     case ParametricOutcome::not_evaluable: return {false, "the IK is not bounded over the cell"};
   }
   const std::array<Interval, 3 * n> q = fam.ik.expand(cert.enclosure);
-  const double Lb = length_bound(slice);
-  for (int i = 0; i < n; ++i) {
-    if (!(q[3 * i].lo() > 0.0)) return {false, "Fx_" + std::to_string(i + 1) + " > 0 is not proven"};
-    if (!(q[3 * i + 2].lo() > 0.0 && q[3 * i + 2].hi() < Lb))
-      return {false, "0 < L0_" + std::to_string(i + 1) + " < " + std::to_string(Lb) + " m is not proven"};
-  }
-  for (const auto& sc : constraints) {
-    const Interval r = Interval(sc.sign) * model.limit_residual(sc.lim, q.data());
-    if (!(r.hi() < 0.0))
-      return {false, std::string(workspace::to_string(sc.lead.kind)) + " of cable " + std::to_string(sc.lead.cable) +
-                         " is not proven strictly inside its bound"};
-  }
+  if (CellProof a = admissible_over(model, slice, constraints, q.data()); !a.proven) return a;
   if constexpr (k == 0) {
     const auto s = determinant_sign<M>(cert.Y);
     if (!s) return {false, "the sign of det J_q is not proven"};
@@ -75,6 +64,23 @@ CellProof inside_n(const CdprModel& model, const workspace::Slice& slice,
 }
 
 }  // namespace
+
+CellProof admissible_over(const CdprModel& model, const workspace::Slice& slice,
+                          const std::vector<workspace::SliceConstraint>& constraints, const Interval* q) {
+  const double Lb = length_bound(slice);
+  for (int i = 0; i < model.n(); ++i) {
+    if (!(q[3 * i].lo() > 0.0)) return {false, "Fx_" + std::to_string(i + 1) + " > 0 is not proven"};
+    if (!(q[3 * i + 2].lo() > 0.0 && q[3 * i + 2].hi() < Lb))
+      return {false, "0 < L0_" + std::to_string(i + 1) + " < " + std::to_string(Lb) + " m is not proven"};
+  }
+  for (const auto& sc : constraints) {
+    const Interval r = Interval(sc.sign) * model.limit_residual(sc.lim, q);
+    if (!(r.hi() < 0.0))
+      return {false, std::string(workspace::to_string(sc.lead.kind)) + " of cable " + std::to_string(sc.lead.cable) +
+                         " is not proven strictly inside its bound"};
+  }
+  return {true, ""};
+}
 
 CellProof prove_inside(const CdprModel& model, const workspace::Slice& slice,
                        const std::vector<workspace::SliceConstraint>& constraints, const Cell& cell) {

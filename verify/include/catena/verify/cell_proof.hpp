@@ -8,6 +8,10 @@
 //                  Fx_i > 0, 0 < L0_i < the length bound and every slice constraint holds
 //                  strictly. For 6 cables the sign of det J_q over the cell is proven and must be
 //                  the certificate's `sheet`.
+//   admissible_over  the second half of prove_inside: over an enclosure q (3n intervals, model.hpp's
+//                  layout) of the zeros, Fx_i > 0, 0 < L0_i < the length bound and every slice
+//                  constraint hold strictly. pave runs it on the enclosure its own Krawczyk test
+//                  proved, so that an inside cell costs one test, not two.
 //   prove_outside  equilibrium: robots/force_bound.hpp's bound for the certificate's direction
 //                  is negative over the cell; length: the cable cannot reach from any pose of it.
 #pragma once
@@ -16,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "catena/interval/interval.hpp"
 #include "catena/report/paving.hpp"
 #include "catena/report/slice_constraints.hpp"
 #include "catena/robots/model.hpp"
@@ -42,6 +47,8 @@ struct CellProof {
 
 CellProof prove_inside(const CdprModel& model, const workspace::Slice& slice,
                        const std::vector<workspace::SliceConstraint>& constraints, const workspace::Cell& cell);
+CellProof admissible_over(const CdprModel& model, const workspace::Slice& slice,
+                          const std::vector<workspace::SliceConstraint>& constraints, const Interval* q);
 CellProof prove_outside(const CdprModel& model, const workspace::Slice& slice, const workspace::Cell& cell);
 
 }  // namespace catena::verify
