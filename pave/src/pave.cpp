@@ -185,7 +185,8 @@ class Paver {
     U R;
     for (int i = 0; i < M; ++i) R[i] = 1e-12 * (1.0 + std::fabs(u[i]));
     // Y, |Y Phi| and I - Y Jc do not depend on R: computed once for the search of R.
-    const auto prep = parametric_prepare<Interval, IkSliceFamily<n, 0>, 2>(fam_, u, G, H, p0, Pb, verify::kResidualSplits);
+    const auto prep =
+        parametric_prepare<Interval, IkSliceFamily<n, 0>, 2>(fam_, u, G, H, p0, Pb, verify::kResidualSplits);
     if (prep.outcome != ParametricOutcome::certified) return std::nullopt;
     for (int it = 0; it < 8; ++it) {
       const auto cert = parametric_test(fam_, prep, R);
