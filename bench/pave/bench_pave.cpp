@@ -39,6 +39,8 @@ int main() {
                 threads > 1 ? "s" : " ", best.counts.at("cells"), best.counts.at("cells_inside"),
                 best.counts.at("cells_outside"), best.counts.at("cells_undecided"), best.inside_area, best.outside_area,
                 best.undecided_area, best.timings.at("seeds"), t, base / t);
+    std::printf("           cells' time summed over threads: outside tests %.2f s, inside tests and the rest %.2f s\n",
+                best.timings.at("outside_tests"), best.timings.at("inside_tests"));
     last = std::move(best);
   }
   // What is left to prove: the undecided cells against the traced border.

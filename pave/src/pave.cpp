@@ -72,6 +72,9 @@ struct Decision {
   std::vector<Slope> slopes;
   std::vector<Curv> curvatures;
   std::optional<Direction> dir;
+  // Time spent on the cell by the outside tests and by the rest (the inside test, mostly).
+  std::optional<std::chrono::steady_clock::time_point> inside_start;
+  double outside_seconds = 0.0, inside_seconds = 0.0;
 };
 
 class Paver {
@@ -226,6 +229,16 @@ class Paver {
   }
 
   Decision decide(const Node& node) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    Decision d = decide_cell(node);
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto ti = d.inside_start.value_or(t1);
+    d.outside_seconds = std::chrono::duration<double>(ti - t0).count();
+    d.inside_seconds = std::chrono::duration<double>(t1 - ti).count();
+    return d;
+  }
+
+  Decision decide_cell(const Node& node) const {
     Decision d;
     d.cell = node.cell;
     Cell& c = d.cell;
@@ -262,6 +275,7 @@ class Paver {
     }
 
     // 2. inside
+    d.inside_start = std::chrono::steady_clock::now();
     std::vector<U> sols;
     centre_solutions(c, node.seeds, sols);
     bool hopeful = false;  // some solution may be admissible somewhere in the cell
@@ -447,6 +461,7 @@ Paving pave(const Robot& robot, const workspace::TraceOptions& opt, const Paving
   long processed = 0;
   int depth = 0;
   bool cancelled = false;
+  double outside_seconds = 0.0, inside_seconds = 0.0;  // summed over the cells, all threads
   while (!level.empty()) {
     std::vector<Decision> dec(level.size());
     const long budget = po.max_cells - processed;
@@ -468,6 +483,8 @@ Paving pave(const Robot& robot, const workspace::TraceOptions& opt, const Paving
         continue;
       }
       Decision& d = dec[k];
+      outside_seconds += d.outside_seconds;
+      inside_seconds += d.inside_seconds;
       if (!d.split) {
         ++counts[int(d.cell.kind)];
         out.cells.push_back(std::move(d.cell));
@@ -499,6 +516,8 @@ Paving pave(const Robot& robot, const workspace::TraceOptions& opt, const Paving
   }
   const auto t2 = clock::now();
   out.timings["cells"] = std::chrono::duration<double>(t2 - t1).count();
+  out.timings["outside_tests"] = outside_seconds;
+  out.timings["inside_tests"] = inside_seconds;
   out.timings["total"] = std::chrono::duration<double>(t2 - t0).count();
 
   long k_in = 0, k_out = 0, k_und = 0;
