@@ -63,9 +63,11 @@ TEST(UndecidedReach, BoundsEverySampledPointAndIsNotLoose) {
   const Case c;
   const double within = 0.15;
   const auto r = catena::pave::undecided_reach(c.paving, c.arcs, within);
-  double worst = 0.0, beyond = 0.0;
+  const double half_diagonal = 0.5 * std::hypot(0.1, 0.1);
+  double worst = 0.0, beyond = 0.0, maybe_beyond = 0.0, undecided = 0.0;
   for (const Cell& cell : c.paving.cells) {
     if (cell.kind != CellKind::undecided) continue;
+    undecided += cell.area();
     double cell_worst = 0.0;
     for (int a = 0; a <= 4; ++a)
       for (int b = 0; b <= 4; ++b) {
@@ -74,12 +76,16 @@ TEST(UndecidedReach, BoundsEverySampledPointAndIsNotLoose) {
       }
     worst = std::max(worst, cell_worst);
     if (cell_worst > within + 1e-3) beyond += cell.area();  // certainly beyond: counted by the bound too
+    // The bound is the centre's distance plus the half diagonal, at most cell_worst plus it: a
+    // cell nowhere farther than within minus the half diagonal is not counted.
+    if (cell_worst + half_diagonal + 1e-3 > within) maybe_beyond += cell.area();
   }
   EXPECT_GE(r.reach, worst);
-  EXPECT_LE(r.reach, worst + 0.5 * std::hypot(0.1, 0.1) + 1e-3);  // at most a half diagonal more
+  EXPECT_LE(r.reach, worst + half_diagonal + 1e-3);  // at most a half diagonal more
   EXPECT_GE(r.area_beyond, beyond - 1e-12);
+  EXPECT_LE(r.area_beyond, maybe_beyond + 1e-12);
   EXPECT_GT(beyond, 0.0);
-  EXPECT_LT(r.area_beyond, 4.0);  // cells on the arcs are within
+  EXPECT_LT(maybe_beyond, undecided);  // some undecided cells lie on the arcs: not counted
 }
 
 TEST(UndecidedReach, NoUndecidedCellsAndNoArcs) {

@@ -239,7 +239,6 @@ ParametricCertificate<I, Fam::M, P> parametric_test(const Fam& fam, const Parame
   if (prep.outcome != ParametricOutcome::certified) return r;
   r.Y = prep.Y;
   r.yphi = prep.yphi;
-  const auto Y = &prep.Y;
   const Box<I, M>& c = prep.c;
   const Box<I, P>& Pb = prep.Pb;
   Box<I, N> W;
@@ -262,7 +261,7 @@ ParametricCertificate<I, Fam::M, P> parametric_test(const Fam& fam, const Parame
     for (int k = 0; k < M; ++k) {
       r.Cmag(i, k) = static_cast<double>(mag(C[i][k]));
       s += C[i][k] * I(-R[k], R[k]);
-      s += I(std::fabs((*Y)(i, k))) * I(-ER[k], ER[k]);
+      s += I(std::fabs(prep.Y(i, k))) * I(-ER[k], ER[k]);
     }
     r.b[i] = static_cast<double>(mag(s));
     if (!(r.b[i] < R[i])) contracts = false;
