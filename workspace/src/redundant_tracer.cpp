@@ -18,6 +18,7 @@
 #include "catena/workspace/geometry.hpp"
 #include "catena/workspace/redundant.hpp"
 #include "catena/workspace/step.hpp"
+#include "follow.hpp"
 #include "redundant_classify.hpp"
 #include "redundant_crossings.hpp"
 #include "redundant_kkt.hpp"
@@ -54,87 +55,6 @@ std::vector<std::array<int, k>> subsets(int n) {
     }
     return out;
   }
-}
-
-// The certified branch of workspace/step.hpp's continuation_step, with two changes that make the
-// steps longer and the failed tests fewer (the proof is the same Kantorovich test):
-// - the test runs on the system with balanced rows (RowScaled: same zeros, each row's
-//   second-derivative bound 1 at the predicted point), where h = beta gamma eta is much smaller;
-// - the step follows from the test's h: the predictor's error eta grows like eps^order, so a test
-//   failing with h > 1/2 is retried at eps (0.25 / h)^(1/order), between eps / 8 and eps / 2,
-//   instead of eps / 2; and `next` is the step that would give h = 0.25 at the new point, between
-//   half and three times this one.
-// predict(eps) is the predicted point at p + eps (z + eps dz/dp, or better: see follow).
-template <class Make, class Predict, std::size_t NN>
-StepResult<NN> certified_step(const Make& make, double p, const std::array<double, NN>& z, const Predict& predict,
-                              double order, double eps0, const std::vector<double>& floor, const StepOptions& opt,
-                              double& next) {
-  constexpr int N = int(NN);
-  throw_if_cancelled(opt);
-  StepResult<NN> r;
-  const std::vector<double> scale = unknown_scale(z, floor);
-  auto factor = [&](double h, double lo, double hi) { return std::clamp(std::pow(0.25 / h, 1.0 / order), lo, hi); };
-  for (double eps = eps0; std::fabs(eps) >= opt.eps_min;) {
-    const std::array<double, N> zp = predict(eps);
-    const auto sys = make(p + eps);
-    KantorovichOptions ko;
-    ko.scale = scale;
-    ko.widen_uniqueness = false;
-    const KantorovichResult kr = kantorovich(detail::balance_rows(sys, zp, scale), zp, ko);
-    ++r.tests;
-    if (!kr.certified()) {
-      eps *= kr.status == KantorovichStatus::HTooLarge && kr.h > 0.0 && std::isfinite(kr.h)
-                 ? factor(kr.h, 0.125, 0.5)
-                 : 0.5;
-      continue;
-    }
-    std::array<double, N> zn = zp;
-    const NewtonResult nr = newton(sys, zn, opt.newton);
-    if (!nr.converged) {
-      eps *= 0.5;
-      continue;
-    }
-    double dist = 0.0;
-    for (int k = 0; k < N; ++k) {
-      const double d = std::exp2(std::round(std::log2(scale[k])));
-      dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
-    }
-    r.ok = true;
-    r.certified = dist <= kr.r0 * (1.0 + 1e-9) + 1e-13;
-    r.r0 = kr.r0;
-    r.eps = eps;
-    r.z = zn;
-    next = std::fabs(eps) * (kr.h > 0.0 ? factor(kr.h, 0.5, 3.0) : 3.0);
-    return r;
-  }
-  r.singular = true;
-  return r;
-}
-
-// The first-order predictor z + eps dz/dp.
-template <std::size_t NN>
-auto tangent_predictor(const std::array<double, NN>& z, const Eigen::Matrix<double, int(NN), 1>& dz) {
-  return [&z, &dz](double eps) {
-    std::array<double, NN> zp;
-    for (std::size_t k = 0; k < NN; ++k) zp[k] = z[k] + eps * dz(int(k));
-    return zp;
-  };
-}
-
-// The cubic through the previous point and this one with their tangents (Hermite), evaluated at
-// p1 + eps: its error is z''''/24 (p - p0)^2 (p - p1)^2, of fourth order, where the tangent alone
-// leaves eps^2 z'' / 2.
-template <std::size_t NN>
-auto hermite_predictor(double p0, const std::array<double, NN>& z0, const Eigen::Matrix<double, int(NN), 1>& d0,
-                       double p1, const std::array<double, NN>& z1, const Eigen::Matrix<double, int(NN), 1>& d1) {
-  return [p0, p1, &z0, &d0, &z1, &d1](double eps) {
-    const double h = p1 - p0, s = (p1 + eps - p0) / h, s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    std::array<double, NN> zp;
-    for (std::size_t k = 0; k < NN; ++k)
-      zp[k] = h00 * z0[k] + h10 * h * d0(int(k)) + h01 * z1[k] + h11 * h * d1(int(k));
-    return zp;
-  };
 }
 
 template <int n>
@@ -228,9 +148,7 @@ class RedundantTracer {
   }
   template <class S, std::size_t N>
   static double residual_of(const S& sys, const std::array<double, N>& z) {
-    double r = 0.0;
-    for (double v : evaluate(sys, z)) r = std::max(r, std::isfinite(v) ? std::fabs(v) : INFINITY);
-    return r;
+    return detail::residual_of(sys, z);
   }
   Vertex make_vertex(double x, double y, const double* q, bool certified, double residual) const {
     Vertex v;
@@ -434,10 +352,10 @@ int RedundantTracer<n>::move(double& p, Qv& q, std::vector<int>& active, int axi
         if (!opt_.certified)
           st = continuation_step(make, p, x, dx, eps, floor, sopt_);
         else if (warm)
-          st = certified_step(make, p, x, hermite_predictor(last_move_.p, x0, d0, p, x, dx), 4.0, eps, floor, sopt_,
-                              next);
+          st = detail::balanced_step(make, p, x, detail::hermite_predictor(last_move_.p, x0, d0, p, x, dx), 4.0, eps,
+                                     floor, sopt_, next);
         else
-          st = certified_step(make, p, x, tangent_predictor(x, dx), 2.0, eps, floor, sopt_, next);
+          st = detail::balanced_step(make, p, x, detail::tangent_predictor(x, dx), 2.0, eps, floor, sopt_, next);
         tests_ += st.tests;
         if (!st.ok) break;
         const Qv qn = b.expand(st.z);
@@ -611,100 +529,31 @@ int RedundantTracer<n>::solve_end_point(const std::vector<int>& lead, int c_othe
 
 template <int n>
 Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
-                                       std::vector<Vertex>& out, int& end_point) {
-  constexpr int N = Q + 1;
-  end_point = -1;
-  const std::vector<double> floor = q_floor({}, 1);
-  auto pose = [&](const Z& u, int ax, double fixed) {
-    P2 pt;
-    pt[ax] = u[N - 1];
-    pt[1 - ax] = fixed;
-    return pt;
-  };
-  const P2 first = pose(z, axis, p);
-  const std::vector<double> q_first(z.begin(), z.begin() + Q);
-  Polyline path{first};
-  double eps = opt_.certified ? opt_.step * 0.25 : opt_.step;
-  bool switched = false;
-  Eigen::Matrix<double, N, 1> dz_prev = Eigen::Matrix<double, N, 1>::Zero();
-  Z z_prev{};
-  double p_prev = 0.0;
-  int axis_prev = -1;
-  for (int it = 0; it < opt_.max_vertices; ++it) {
-    auto make = [&](double pp) { return arc_system(lead, axis, pp); };
-    const auto dz = parameter_derivative(make, p, z);
-    if (!dz.allFinite()) return {StopKind::singular};
-    P2 t;
-    t[1 - axis] = 1.0;
-    t[axis] = dz(N - 1);
-    const double tn = std::hypot(t[0], t[1]);
-    t = {t[0] / tn, t[1] / tn};
-    const double sgn = t[0] * dir[0] + t[1] * dir[1] < 0.0 ? -1.0 : 1.0;
-    if (std::fabs(t[axis]) > std::fabs(t[1 - axis]) && !switched) {
-      // Step along the larger tangent component: the other coordinate becomes the free one.
-      const double free_value = z[N - 1];
-      z[N - 1] = p;
-      p = free_value;
-      axis = 1 - axis;
-      switched = true;
-      --it;
-      continue;
+                                std::vector<Vertex>& out, int& end_point) {
+  // What follow_curve asks of the tracer (follow.hpp).
+  struct Host {
+    RedundantTracer& t;
+    const std::vector<int>& lead;
+    int arc_id;
+    auto first_violated(const double* z_old, const double* z_new) const { return t.first_violated(z_old, z_new, lead); }
+    int end_point(int c, const double* u, P2 at) const { return t.solve_end_point(lead, c, u, at[0], at[1], arc_id); }
+    Vertex end_vertex(int e) const {
+      const EndPoint& ep = t.rep_.end_points[e];
+      return t.make_vertex(ep.x, ep.y, ep.q.data(), false, 0.0);
     }
-    switched = false;
-    Eigen::Matrix<double, N, 1> d2;
-    const bool have_d2 = axis_prev == axis && p != p_prev;
-    if (have_d2) d2 = (dz - dz_prev) / (p - p_prev);
-    double next_eps = opt_.step;
-    StepResult<N> st;
-    if (!opt_.certified) {
-      st = continuation_step(make, p, z, dz, sgn * eps, floor, sopt_, have_d2 ? &d2 : nullptr);
-    } else if (have_d2) {
-      st = certified_step(make, p, z, hermite_predictor(p_prev, z_prev, dz_prev, p, z, dz), 4.0, sgn * eps, floor,
-                          sopt_, next_eps);
-    } else {
-      st = certified_step(make, p, z, tangent_predictor(z, dz), 2.0, sgn * eps, floor, sopt_, next_eps);
+    void lost(P2 at, const Z& u, int) const {
+      t.rep_.singular_points.push_back({int(t.rep_.singular_points.size()), 0, at[0], at[1],
+                                        std::vector<double>(u.begin(), u.begin() + Q), "arc " + std::to_string(arc_id),
+                                        false});
     }
-    dz_prev = dz;
-    z_prev = z;
-    p_prev = p;
-    axis_prev = axis;
-    tests_ += st.tests;
-    const P2 here = pose(z, axis, p);
-    if (!st.ok) {
-      rep_.singular_points.push_back({int(rep_.singular_points.size()), 0, here[0], here[1],
-                                      std::vector<double>(z.begin(), z.begin() + Q), "arc " + std::to_string(arc_id), false});
-      return {opt_.certified ? StopKind::singular : StopKind::lost};
+    bool admissible(const double* u) const { return t.fx_positive(u); }
+    bool same_solution(const double* a, const double* b) const {
+      return q_distance(std::vector<double>(a, a + Q), std::vector<double>(b, b + Q), Q) < 0.05;
     }
-    const P2 next = pose(st.z, axis, p + st.eps);
-    const auto sys_next = arc_system(lead, axis, p + st.eps);
-    if (auto hit = first_violated(z.data(), st.z.data(), lead)) {
-      const auto [c, tt] = *hit;
-      Z zi;
-      for (int k = 0; k < N; ++k) zi[k] = z[k] + tt * (st.z[k] - z[k]);
-      const P2 pi{here[0] + tt * (next[0] - here[0]), here[1] + tt * (next[1] - here[1])};
-      const int e = solve_end_point(lead, c, zi.data(), pi[0], pi[1], arc_id);
-      if (e >= 0) {
-        const EndPoint& ep = rep_.end_points[e];
-        out.push_back(make_vertex(ep.x, ep.y, ep.q.data(), false, 0.0));
-        end_point = e;
-        return {StopKind::end_point};
-      }
-      out.push_back(make_vertex(pi[0], pi[1], zi.data(), false, residual_of(sys_next, zi)));
-      return {StopKind::bound};
-    }
-    if (!fx_positive(st.z.data())) return {StopKind::bound};
-    if (closes_loop(path, next, 0.75 * std::max(std::fabs(st.eps), 1e-3)) &&
-        q_distance(std::vector<double>(st.z.begin(), st.z.begin() + Q), q_first, Q) < 0.05)
-      return {StopKind::closed};
-    out.push_back(make_vertex(next[0], next[1], st.z.data(), st.certified, residual_of(sys_next, st.z)));
-    path.push_back(next);
-    dir = unit_tangent(here, next);
-    z = st.z;
-    p += st.eps;
-    eps = opt_.certified ? std::min(next_eps, opt_.step) : opt_.step;
-    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return {StopKind::range};
-  }
-  return {StopKind::steps};
+  } host{*this, lead, arc_id};
+  const detail::ArcFamily<n, K> fam{&model_, arc_limits(lead), opt_.z};
+  return detail::follow_curve(fam, z, axis, p, dir, opt_, detail::StepRule::balanced, sopt_, host, out, end_point,
+                              tests_);
 }
 
 template <int n>

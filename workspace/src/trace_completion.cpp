@@ -25,7 +25,7 @@ void Tracer::completion() {
       std::array<double, Q + 1> z;
       std::copy(e.q.begin(), e.q.end(), z.begin());
       z[Q] = e.x;  // x free, y fixed
-      const ArcFamily fam{&model_, cons_[c].lim, opt_.z};
+      const ArcFamily fam{&model_, {cons_[c].lim}, opt_.z};
       auto make = [&](double pp) { return fam.make(0, pp, z); };
       const auto dz = parameter_derivative(make, e.y, z);
       std::array<double, Q + 1> zp = z, zm = z;

@@ -56,99 +56,37 @@ int Tracer::solve_end_point(int branch, int c_lead, int c_other, const double* q
 
 template <class Fam>
 Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
-                           int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
-                           std::vector<Seed>* seeds) {
-  constexpr int N = Fam::N;
-  end_point = -1;
-  const std::vector<double> floor = fam.floor();
-  auto pose = [&](const std::array<double, N>& u, int ax, double fixed) {
-    P2 pt;
-    pt[ax] = u[N - 1];
-    pt[1 - ax] = fixed;
-    return pt;
-  };
-  const P2 first = pose(z, axis, p);
-  const std::vector<double> q_first(z.begin(), z.begin() + Q);
-  Polyline path{first};
-  double eps = opt_.certified ? opt_.step * 0.25 : opt_.step;
-  bool switched = false;
-  // dz/dp at the previous vertex (same axis): a second-order predictor.
-  Eigen::Matrix<double, N, 1> dz_prev = Eigen::Matrix<double, N, 1>::Zero();
-  double p_prev = 0.0;
-  int axis_prev = -1;
-  for (int it = 0; it < opt_.max_vertices; ++it) {
-    auto make = [&](double pp) { return fam.make(axis, pp, z); };
-    const auto dz = parameter_derivative(make, p, z);
-    P2 t;
-    t[1 - axis] = 1.0;
-    t[axis] = dz(N - 1);
-    const double tn = std::hypot(t[0], t[1]);
-    t = {t[0] / tn, t[1] / tn};
-    double sgn = 1.0;
-    if (t[0] * dir[0] + t[1] * dir[1] < 0.0) sgn = -1.0;
-    if (std::fabs(t[axis]) > std::fabs(t[1 - axis]) && !switched) {
-      // Step along the larger tangent component: the other coordinate becomes the free one.
-      const double free_value = z[N - 1];
-      z[N - 1] = p;
-      p = free_value;
-      axis = 1 - axis;
-      switched = true;
-      --it;
-      continue;
+                    int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
+                    std::vector<Seed>* seeds) {
+  // What follow_curve asks of the tracer (follow.hpp).
+  struct Host {
+    Tracer& t;
+    int branch, arc_id;
+    const std::set<int>& leading;
+    std::vector<Seed>* seeds;
+    auto first_violated(const double* z_old, const double* z_new) const {
+      return t.first_violated(z_old, z_new, leading);
     }
-    switched = false;
-    Eigen::Matrix<double, N, 1> d2;
-    const bool have_d2 = axis_prev == axis && p != p_prev;
-    if (have_d2) d2 = (dz - dz_prev) / (p - p_prev);
-    dz_prev = dz;
-    p_prev = p;
-    axis_prev = axis;
-    const StepResult<N> st = continuation_step(make, p, z, dz, sgn * eps, floor, sopt_, have_d2 ? &d2 : nullptr);
-    tests_ += st.tests;
-    const P2 here = pose(z, axis, p);
-    if (!st.ok) {
-      if (seeds) {
-        Qv q;
-        std::copy(z.begin(), z.begin() + Q, q.begin());
-        seeds->push_back({branch, here[0], here[1], q, axis, "arc " + std::to_string(arc_id), 0.0});
-      }
-      return {opt_.certified ? StopKind::singular : StopKind::lost};
+    int end_point(int c, const double* z, P2 at) const {
+      return t.solve_end_point(branch, *leading.begin(), c, z, at[0], at[1], arc_id);
     }
-    const P2 next = pose(st.z, axis, p + st.eps);
-    const auto sys_next = fam.make(axis, p + st.eps, z);
-    // Another constraint reached its bound: an end-point (arcs) or the end of the curve.
-    if (auto hit = first_violated(z.data(), st.z.data(), leading)) {
-      const auto [c, tt] = *hit;
-      std::array<double, N> zi;
-      for (int k = 0; k < N; ++k) zi[k] = z[k] + tt * (st.z[k] - z[k]);
-      const P2 pi{here[0] + tt * (next[0] - here[0]), here[1] + tt * (next[1] - here[1])};
-      if constexpr (N == Q + 1) {
-        const int e = solve_end_point(branch, *leading.begin(), c, zi.data(), pi[0], pi[1], arc_id);
-        if (e >= 0) {
-          const EndPoint& ep = rep_.end_points[e];
-          out.push_back(make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0));
-          end_point = e;
-          return {StopKind::end_point};
-        }
-      }
-      out.push_back(make_vertex(pi[0], pi[1], zi.data(), N - 1, false, residual_of(sys_next, zi)));
-      return {StopKind::bound};
+    Vertex end_vertex(int e) const {
+      const EndPoint& ep = t.rep_.end_points[e];
+      return t.make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0);
     }
-    if (!fx_positive(st.z.data())) return {StopKind::bound};
-    // Closure: back at the first vertex, on the same IK solution.
-    if (closes_loop(path, next, 0.75 * std::max(std::fabs(st.eps), 1e-3)) &&
-        q_distance(std::vector<double>(st.z.begin(), st.z.begin() + Q), q_first) < 0.05) {
-      return {StopKind::closed};  // the caller closes the polyline with the first vertex
+    void lost(P2 at, const std::array<double, Fam::N>& u, int ax) const {
+      if (!seeds) return;
+      Qv q;
+      std::copy(u.begin(), u.begin() + Q, q.begin());
+      seeds->push_back({branch, at[0], at[1], q, ax, "arc " + std::to_string(arc_id), 0.0});
     }
-    out.push_back(make_vertex(next[0], next[1], st.z.data(), N - 1, st.certified, residual_of(sys_next, st.z)));
-    path.push_back(next);
-    dir = unit_tangent(here, next);
-    z = st.z;
-    p += st.eps;
-    eps = opt_.certified ? next_step(st.eps, st.tests, opt_.step) : opt_.step;
-    if (std::hypot(next[0] - opt_.start_x, next[1] - opt_.start_y) > opt_.range) return {StopKind::range};
-  }
-  return {StopKind::steps};
+    bool admissible(const double* u) const { return t.fx_positive(u); }
+    bool same_solution(const double* a, const double* b) const {
+      return q_distance(std::vector<double>(a, a + Q), std::vector<double>(b, b + Q)) < 0.05;
+    }
+  } host{*this, branch, arc_id, leading, seeds};
+  return detail::follow_curve(fam, z, axis, p, dir, opt_, detail::StepRule::doubling, sopt_, host, out, end_point,
+                              tests_);
 }
 
 bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) const {
@@ -178,7 +116,7 @@ bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) c
 
 void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z0, int axis, double fixed,
                             const std::string& start, bool both_ways, P2 dir, int from_end_point) {
-  const ArcFamily fam{&model_, cons_[c].lim, opt_.z};
+  const ArcFamily fam{&model_, {cons_[c].lim}, opt_.z};
   Arc arc;
   arc.id = int(rep_.arcs.size());
   arc.branch = branch;

@@ -20,6 +20,7 @@
 #include "catena/workspace/geometry.hpp"
 #include "catena/workspace/regions.hpp"
 #include "catena/workspace/step.hpp"
+#include "follow.hpp"
 #include "trace_setup.hpp"
 
 namespace catena::workspace::tracer6 {
@@ -56,22 +57,7 @@ using FoldEnd6 = FoldEndSystem<n>;
 
 using detail::Constraint;
 
-// The next certified step: double it after a step whose first test passed; hold it after one that
-// needed halvings (doubling again would fail the test again: two tests per step instead of 1.5).
-inline double next_step(double eps, int tests, double eps_max) {
-  return std::min(tests > 1 ? std::fabs(eps) : 2.0 * std::fabs(eps), eps_max);
-}
-
-inline std::vector<double> q_floor(int extra) {
-  std::vector<double> f;
-  for (int i = 0; i < n; ++i) {
-    f.push_back(10.0);  // Fx [N]
-    f.push_back(10.0);  // Fz [N]
-    f.push_back(1.0);   // L0 [m]
-  }
-  for (int k = 0; k < extra; ++k) f.push_back(1.0);
-  return f;
-}
+inline std::vector<double> q_floor(int extra) { return detail::q_floor(n, extra); }
 
 // Relative distance of two IK solutions, with the floors of q_floor (10 N, 1 m): a force near 0
 // (a nearly slack cable) must not make two close solutions look far apart.
@@ -82,24 +68,13 @@ inline double q_distance(const std::vector<double>& a, const std::vector<double>
   return d;
 }
 
-// An arc (k = 1 leading constraint, one free coordinate) or a singular curve as a family of square
-// systems in z = (unknowns..., free coordinate), parametrised by the fixed coordinate.
-struct ArcFamily {
-  static constexpr int N = Q + 1;
-  using Sys = BorderSystem<n, 1>;
-  const CdprModel* model;
-  Limit lim;
-  double zc;
-  Sys make(int axis, double fixed, const std::array<double, N>&) const {
-    Eigen::Vector3d C(0.0, 0.0, zc);
-    C[1 - axis] = fixed;
-    return Sys(*model, {lim}, C, axis);
-  }
-  std::vector<double> floor() const { return q_floor(1); }
-};
+// An arc (one leading constraint, one free coordinate) or a singular curve as a family of square
+// systems in z = (unknowns..., free coordinate), parametrised by the fixed coordinate (follow.hpp).
+using ArcFamily = detail::ArcFamily<n, 1>;
 
 struct SingularFamily {
   static constexpr int N = 2 * Q + 1;
+  static constexpr bool has_end_points = false;  // where a constraint stops it, the curve ends
   using Sys = SingularSystem<n>;
   const CdprModel* model;
   double zc;
@@ -201,9 +176,7 @@ class Tracer {
   }
   template <class S, std::size_t N>
   double residual_of(const S& sys, const std::array<double, N>& z) const {
-    double r = 0.0;
-    for (double v : evaluate(sys, z)) r = std::max(r, std::fabs(v));
-    return r;
+    return detail::residual_of(sys, z);
   }
 
   std::vector<std::array<double, Q>> start_solutions();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -120,6 +121,13 @@ StepResult<NN> continuation_step(const Make& make, double p, const std::array<do
   }
   r.singular = true;
   return r;
+}
+
+// The step after a certified continuation_step: double it after a step whose first test passed;
+// hold it after one that needed halvings (doubling again would fail the test again: two tests per
+// step instead of 1.5).
+inline double next_step(double eps, int tests, double eps_max) {
+  return std::min(tests > 1 ? std::fabs(eps) : 2.0 * std::fabs(eps), eps_max);
 }
 
 }  // namespace catena::workspace
