@@ -23,6 +23,7 @@
 #include "redundant_crossings.hpp"
 #include "redundant_kkt.hpp"
 #include "trace_setup.hpp"
+#include "tracer_base.hpp"
 #include "redundant_systems.hpp"
 
 namespace catena::workspace {
@@ -58,7 +59,11 @@ std::vector<std::array<int, k>> subsets(int n) {
 }
 
 template <int n>
-class RedundantTracer {
+class RedundantTracer : detail::TracerBase<n> {
+  using Base = detail::TracerBase<n>;
+  using Base::cons_, Base::model_, Base::opt_, Base::rep_, Base::sopt_, Base::tests_;
+  using Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
+
  public:
   static constexpr int Q = 3 * n;
   static constexpr int K = n - 5;  // leading cables of a border arc
@@ -67,11 +72,7 @@ class RedundantTracer {
   using ArcSys = BorderSystem<n, K>;
   using EndSys = BorderSystem<n, K + 1>;
 
-  RedundantTracer(const Robot& robot, const TraceOptions& opt)
-      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, model_)),
-        sopt_(detail::step_options(opt)) {
-    detail::fill_header(rep_, robot, model_, opt);
-  }
+  RedundantTracer(const Robot& robot, const TraceOptions& opt) : Base(robot, opt) {}
 
   Report run();
 
@@ -92,29 +93,6 @@ class RedundantTracer {
     double t = 1.0;         // where, as a fraction of the step
   };
 
-  void say(const std::string& stage, const std::string& msg) {
-    throw_if_cancelled(sopt_);
-    if (opt_.progress) opt_.progress(stage, msg);
-  }
-  double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }
-  bool fx_positive(const double* q) const {
-    for (int i = 0; i < n; ++i)
-      if (!(q[3 * i] > 0.0 && q[3 * i + 2] > 0.0)) return false;
-    return true;
-  }
-  std::optional<std::pair<int, double>> first_violated(const double* q_old, const double* q_new,
-                                                       const std::vector<int>& skip) const {
-    std::optional<std::pair<int, double>> best;
-    for (int c = 0; c < int(cons_.size()); ++c) {
-      if (std::find(skip.begin(), skip.end(), c) != skip.end()) continue;
-      const double vn = violation(c, q_new);
-      if (!(vn > 0.0)) continue;
-      const double vo = std::min(violation(c, q_old), 0.0);
-      const double t = vo == vn ? 1.0 : vo / (vo - vn);
-      if (!best || t < best->second) best = {c, t};
-    }
-    return best;
-  }
   bool inside_except(const double* q, const std::vector<int>& skip, double tol = 1e-9) const {
     if (!fx_positive(q)) return false;
     for (int c = 0; c < int(cons_.size()); ++c)
@@ -146,19 +124,6 @@ class RedundantTracer {
       s << (j ? "," : "") << to_string(cons_[lead[j]].lead.kind)[0] << cons_[lead[j]].lead.cable;
     return s.str();
   }
-  template <class S, std::size_t N>
-  static double residual_of(const S& sys, const std::array<double, N>& z) {
-    return detail::residual_of(sys, z);
-  }
-  Vertex make_vertex(double x, double y, const double* q, bool certified, double residual) const {
-    Vertex v;
-    v.x = x;
-    v.y = y;
-    v.q.assign(q, q + Q);
-    v.certified = certified;
-    v.residual = residual;
-    return v;
-  }
   ArcSys arc_system(const std::vector<int>& lead, int axis, double fixed) const {
     Eigen::Vector3d C(0.0, 0.0, opt_.z);
     C[1 - axis] = fixed;
@@ -184,15 +149,9 @@ class RedundantTracer {
   void split_by_kkt();
   void classify();
 
-  TraceOptions opt_;
-  CdprModel model_;
-  std::vector<Constraint> cons_;
-  StepOptions sopt_;
-  Report rep_;
   std::map<int, std::vector<int>> arc_leading_;  // arc id -> sorted constraint indices
   std::map<int, std::vector<int>> end_leading_;  // end-point id -> sorted constraint indices
   std::vector<std::vector<int>> kkt_;             // per arc, local_kkt_sign at each vertex
-  long tests_ = 0;
   // The last certified move of the extremal search (move<a>): where it started, its fixed
   // cables (subset) and active constraints, the point and tangent there; and the step its test
   // proposes next (0: none).
@@ -539,7 +498,7 @@ Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, dou
     int end_point(int c, const double* u, P2 at) const { return t.solve_end_point(lead, c, u, at[0], at[1], arc_id); }
     Vertex end_vertex(int e) const {
       const EndPoint& ep = t.rep_.end_points[e];
-      return t.make_vertex(ep.x, ep.y, ep.q.data(), false, 0.0);
+      return t.make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0);
     }
     void lost(P2 at, const Z& u, int) const {
       t.rep_.singular_points.push_back({int(t.rep_.singular_points.size()), 0, at[0], at[1],
@@ -584,7 +543,8 @@ void RedundantTracer<n>::trace_arc_from(const std::vector<int>& lead, const Z& z
   P2 p0;
   p0[axis] = z0[Q];
   p0[1 - axis] = fixed;
-  const Vertex v0 = make_vertex(p0[0], p0[1], z0.data(), false, residual_of(arc_system(lead, axis, fixed), z0));
+  const Vertex v0 =
+      make_vertex(p0[0], p0[1], z0.data(), Q, false, detail::residual_of(arc_system(lead, axis, fixed), z0));
   std::vector<Vertex> fwd, bwd;
   int e_f = -1, e_b = -1;
   arc.stop_forward = follow(lead, z0, axis, fixed, dir, arc.id, fwd, e_f);

@@ -76,7 +76,7 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
       return;
     }
     all_certified = all_certified && st.certified;
-    if (auto hit = first_violated(q.data(), st.z.data(), {})) {
+    if (auto hit = first_violated(q.data(), st.z.data(), std::set<int>{})) {
       const auto [c, t] = *hit;
       // Land on the arc of constraint c with the moving coordinate free.
       std::array<double, Q + 1> z;

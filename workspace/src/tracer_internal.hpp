@@ -22,6 +22,7 @@
 #include "catena/workspace/step.hpp"
 #include "follow.hpp"
 #include "trace_setup.hpp"
+#include "tracer_base.hpp"
 
 namespace catena::workspace::tracer6 {
 
@@ -56,6 +57,7 @@ struct CrossingSystem {
 using FoldEnd6 = FoldEndSystem<n>;
 
 using detail::Constraint;
+using detail::residual_of;
 
 inline std::vector<double> q_floor(int extra) { return detail::q_floor(n, extra); }
 
@@ -96,13 +98,10 @@ struct SingularFamily {
   }
 };
 
-class Tracer {
+class Tracer : detail::TracerBase<n> {
  public:
-  Tracer(const Robot& robot, const TraceOptions& opt)
-      : opt_(opt), model_(detail::traced_robot(robot, opt), opt.rpy), cons_(detail::border_constraints(opt, model_)),
-        sopt_(detail::step_options(opt)) {
+  Tracer(const Robot& robot, const TraceOptions& opt) : TracerBase(robot, opt) {
     if (model_.n() != n) throw std::invalid_argument("the tracer handles robots with 6 cables; " + robot.name + " has " + std::to_string(model_.n()));
-    detail::fill_header(rep_, robot, model_, opt);
   }
 
   Report run();
@@ -126,31 +125,6 @@ class Tracer {
     double sign;  // +-1: that motion was along the IK at fixed other coordinate; 0: along an arc
   };
 
-  void say(const std::string& stage, const std::string& msg) {
-    throw_if_cancelled(sopt_);
-    if (opt_.progress) opt_.progress(stage, msg);
-  }
-  double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }
-  bool fx_positive(const double* q) const {
-    for (int i = 0; i < n; ++i)
-      if (!(q[3 * i] > 0.0)) return false;
-    return true;
-  }
-  // The first constraint (other than `skip`) that q_new violates, with the fraction of the step
-  // [q_old, q_new] where its violation crosses 0.
-  std::optional<std::pair<int, double>> first_violated(const double* q_old, const double* q_new,
-                                                       const std::set<int>& skip) const {
-    std::optional<std::pair<int, double>> best;
-    for (int c = 0; c < int(cons_.size()); ++c) {
-      if (skip.count(c)) continue;
-      const double vn = violation(c, q_new);
-      if (!(vn > 0.0)) continue;
-      const double vo = std::min(violation(c, q_old), 0.0);
-      const double t = vo == vn ? 1.0 : vo / (vo - vn);
-      if (!best || t < best->second) best = {c, t};
-    }
-    return best;
-  }
   // "" when q is inside the slice's workspace (every constraint within its bound up to rounding,
   // Fx > 0); else the first condition it violates.
   std::string outside(const double* q) const {
@@ -165,20 +139,6 @@ class Tracer {
     }
     return "";
   }
-  Vertex make_vertex(double x, double y, const double* u, int nu, bool certified, double residual) const {
-    Vertex v;
-    v.x = x;
-    v.y = y;
-    v.q.assign(u, u + nu);
-    v.certified = certified;
-    v.residual = residual;
-    return v;
-  }
-  template <class S, std::size_t N>
-  double residual_of(const S& sys, const std::array<double, N>& z) const {
-    return detail::residual_of(sys, z);
-  }
-
   std::vector<std::array<double, Q>> start_solutions();
   void extremal_search(int branch, const Qv& q0, int axis, double sign, std::vector<Extremal>& out,
                        std::vector<Seed>& seeds);
@@ -201,13 +161,7 @@ class Tracer {
   void record_fold_ends();
   void regions();
 
-  TraceOptions opt_;
-  CdprModel model_;
-  std::vector<Constraint> cons_;
-  StepOptions sopt_;
-  Report rep_;
   std::map<int, int> arc_constraint_;  // arc id -> constraint index (-1: singular)
-  long tests_ = 0;
   std::vector<Seed> seeds_;
   // The ends of singular curves solved on FoldEndSystem: the arc of `constraint` touches the fold there.
   struct FoldEnd {
