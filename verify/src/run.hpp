@@ -18,7 +18,7 @@ struct Runner {
   static constexpr int kQ = 3 * n;      // IK unknowns
   static constexpr int kLead = n - 5;   // leading constraints of an arc
   using ArcFam = ArcFamilyN<n>;
-  using CrossSys = CrossingSystemN<n>;
+  using CrossSys = CrossingSystem<n>;
   using ArcBox = Box<I, ArcFam::N>;
   using SingBox = Box<I, SingularFamily::N>;
 

@@ -40,7 +40,7 @@ class Lister {
  public:
   static constexpr int Q = 3 * n;
   static constexpr int K = n - 5;
-  using Sys = ArcCrossingSystem<n>;
+  using Sys = CrossingSystem<n>;
   using U = std::array<double, Sys::N>;
 
   Lister(const CdprModel& model, const std::vector<Constraint>& cons, const RedundantCrossingOptions& opt, Report& rep)

@@ -3,11 +3,8 @@
 // those three cables reach T; where it crosses the arc of another triplet, the pose M carries two
 // different IK solutions, one on each arc. M is a zero of the square system
 //
-//   ArcCrossingSystem<n>  u = (qa, qb, x, y), 6n + 2 unknowns (50 for n = 8);
-//                         f = (IK(qa, x, y), the n - 5 leading constraints of arc a on qa,
-//                              IK(qb, x, y), the n - 5 leading constraints of arc b on qb),
-//                         the same rows in the same order as verify/'s CrossingSystemN<n>,
-//                         written from the model's ik_residuals and limit_residual.
+//   CrossingSystem<n>  (robots/crossing_system.hpp) u = (qa, qb, x, y), 6n + 2 unknowns (50 for
+//                      n = 8): two IK solutions at one pose, each on its arc's leading constraints.
 //
 // list_redundant_crossings: every intersection of two arc polylines (or of an arc with itself,
 // away from its shared vertices) is refined by Newton on this system and certified by the
@@ -27,53 +24,11 @@
 
 #include "catena/interval/interval.hpp"
 #include "catena/report/report.hpp"
-#include "catena/robots/hessian_bound.hpp"
+#include "catena/robots/crossing_system.hpp"
 #include "catena/robots/model.hpp"
 #include "trace_setup.hpp"
 
 namespace catena::workspace::detail {
-
-template <int n>
-struct ArcCrossingSystem {
-  static constexpr int K = n - 5;            // leading constraints of an arc
-  static constexpr int Q = 3 * n;            // IK unknowns of one solution
-  static constexpr int S = 2 * n + 6 + K;    // rows per solution
-  static constexpr int N = 2 * Q + 2;
-  static constexpr int M = 2 * S;
-  static_assert(M == N, "ArcCrossingSystem: square for every n");
-  static constexpr int X = 2 * Q, Y = 2 * Q + 1;
-
-  const CdprModel* model = nullptr;
-  std::array<Limit, K> limits_a{}, limits_b{};
-  double z = 0.0;
-
-  template <class T>
-  void operator()(const std::array<T, N>& u, std::array<T, M>& f) const {
-    model->ik_residuals(u.data(), u[X], u[Y], T(z), f.data());
-    for (int j = 0; j < K; ++j) f[2 * n + 6 + j] = model->limit_residual(limits_a[j], u.data());
-    model->ik_residuals(u.data() + Q, u[X], u[Y], T(z), f.data() + S);
-    for (int j = 0; j < K; ++j) f[S + 2 * n + 6 + j] = model->limit_residual(limits_b[j], u.data() + Q);
-  }
-
-  // out_r >= sum_jk d_j d_k |d2 f_r / du_j du_k| over X (robots/hessian_bound.hpp): per cable of
-  // each solution, with x and y free and z a constant.
-  void hessian_row_bounds(const std::array<Interval, N>& U, const std::array<double, N>& d,
-                          std::array<double, M>& out) const {
-    for (int s = 0; s < 2; ++s) {
-      const int o = s * Q;
-      ik_hessian_rows(*model, [&](int i) {
-        return cable_hessian_rows(*model, i, {U[o + 3 * i], U[o + 3 * i + 1], U[o + 3 * i + 2], U[X], U[Y], Interval(z)},
-                                  {d[o + 3 * i], d[o + 3 * i + 1], d[o + 3 * i + 2], d[X], d[Y], 0.0});
-      }, out.data() + s * S);
-      const std::array<Limit, K>& lim = s == 0 ? limits_a : limits_b;
-      for (int j = 0; j < K; ++j) {
-        const int c = lim[j].cable;
-        out[s * S + 2 * n + 6 + j] = limit_hessian_row(*model, lim[j], {U[o + 3 * c], U[o + 3 * c + 1], U[o + 3 * c + 2]},
-                                                       {d[o + 3 * c], d[o + 3 * c + 1], d[o + 3 * c + 2]});
-      }
-    }
-  }
-};
 
 struct RedundantCrossingOptions {
   double z = 0.0;          // the slice's altitude

@@ -109,8 +109,8 @@ void Tracer::crossings(std::vector<Seed>& seeds) {
           rep_.crossings.push_back(cr);
           continue;
         }
-        const CrossingSystem sys{&model_, cons_[ca].lim, cons_[cb].lim, opt_.z};
-        std::array<double, CrossingSystem::N> u;
+        const CrossingSystem<n> sys{&model_, {cons_[ca].lim}, {cons_[cb].lim}, opt_.z};
+        std::array<double, CrossingSystem<n>::N> u;
         std::copy(qa.begin(), qa.end(), u.begin());
         std::copy(qb.begin(), qb.end(), u.begin() + Q);
         u[2 * Q] = cr.x;

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "catena/robots/crossing_system.hpp"
 #include "catena/robots/ik_enumeration.hpp"
 #include "catena/robots/systems.hpp"
 #include "catena/solvers/kantorovich.hpp"
@@ -32,25 +33,6 @@ using Qv = std::array<double, Q>;
 
 using Clock = std::chrono::steady_clock;
 inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// The crossing of two arcs on different sheets: one pose, two IK solutions, each with its own
-// leading constraint at its bound (38 x 38: qa, qb, x, y).
-struct CrossingSystem {
-  static constexpr int N = 2 * Q + 2;
-  static constexpr int M = 2 * Q + 2;
-  const CdprModel* model;
-  Limit la, lb;
-  double z;
-  template <class T>
-  void operator()(const std::array<T, N>& u, std::array<T, M>& f) const {
-    const T& x = u[2 * Q];
-    const T& y = u[2 * Q + 1];
-    model->ik_residuals(u.data(), x, y, T(z), f.data());
-    model->ik_residuals(u.data() + Q, x, y, T(z), f.data() + Q);
-    f[2 * Q] = model->limit_residual(la, u.data());
-    f[2 * Q + 1] = model->limit_residual(lb, u.data() + Q);
-  }
-};
 
 // Where a singular curve leaves the workspace (robots/systems.hpp): there the arc of the stopping
 // constraint touches the fold, and the two curves share this point as a vertex of the regions.

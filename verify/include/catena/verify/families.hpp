@@ -10,15 +10,15 @@
 //                    fixed coordinate as an interval parameter. ArcFamily = ArcFamilyN<6>.
 //   SingularFamily   x = (q, v, x, y), 38 unknowns; f = (IK, J_q v, c . v - 1), 37.
 //                    Fixing x or y gives SingularSystem<6>.
-//   CrossingSystemN<n> x = (qa, qb, x, y), 6n + 2 square: two IK solutions at one pose, each
-//                    with its arc's leading constraints at their bounds (the paper's point M).
-//                    CrossingSystem = CrossingSystemN<6> (38 x 38).
 //   FixedParameter   a family with its parameter (index P) fixed at a double: square.
+// The crossing system is the tracers' own, CrossingSystem<n> (robots/crossing_system.hpp): two IK
+// solutions at one pose, each with its arc's leading constraints at their bounds (point M).
 #pragma once
 
 #include <array>
 
 #include "catena/interval/dual.hpp"
+#include "catena/robots/crossing_system.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/systems.hpp"
 
@@ -60,28 +60,6 @@ struct SingularFamily {
     singular_residuals<6>(*model, u.data(), u.data() + kQ, u[X], u[Y], T(z), c.data(), f.data());
   }
 };
-
-template <int n>
-struct CrossingSystemN {
-  static constexpr int K = n - 5;
-  static constexpr int Q = 3 * n;
-  static constexpr int N = 2 * Q + 2;
-  static constexpr int M = N;  // 2 (2n + 6 + K)
-  static constexpr int X = 2 * Q, Y = 2 * Q + 1;
-  static constexpr int S = 2 * n + 6 + K;  // rows per IK solution
-  const CdprModel* model = nullptr;
-  std::array<Limit, K> limits_a{}, limits_b{};
-  double z = 0.0;
-
-  template <class T>
-  void operator()(const std::array<T, N>& u, std::array<T, M>& f) const {
-    model->ik_residuals(u.data(), u[X], u[Y], T(z), f.data());
-    for (int j = 0; j < K; ++j) f[2 * n + 6 + j] = model->limit_residual(limits_a[j], u.data());
-    model->ik_residuals(u.data() + Q, u[X], u[Y], T(z), f.data() + S);
-    for (int j = 0; j < K; ++j) f[S + 2 * n + 6 + j] = model->limit_residual(limits_b[j], u.data() + Q);
-  }
-};
-using CrossingSystem = CrossingSystemN<6>;
 
 // The family with unknown P fixed at `value`: a square system in the other unknowns.
 template <class Fam>
