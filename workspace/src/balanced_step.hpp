@@ -50,13 +50,8 @@ StepResult<NN> balanced_step(const Make& make, double p, const std::array<double
       eps *= 0.5;
       continue;
     }
-    double dist = 0.0;
-    for (int k = 0; k < N; ++k) {
-      const double d = std::exp2(std::round(std::log2(scale[k])));
-      dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
-    }
     r.ok = true;
-    r.certified = dist <= kr.r0 * (1.0 + 1e-9) + 1e-13;
+    r.certified = in_kantorovich_ball(zn, zp, scale, kr.r0);
     r.r0 = kr.r0;
     r.eps = eps;
     r.z = zn;

@@ -545,29 +545,9 @@ void RedundantTracer<n>::trace_arc_from(const std::vector<int>& lead, const Z& z
   p0[1 - axis] = fixed;
   const Vertex v0 =
       make_vertex(p0[0], p0[1], z0.data(), Q, false, detail::residual_of(arc_system(lead, axis, fixed), z0));
-  std::vector<Vertex> fwd, bwd;
-  int e_f = -1, e_b = -1;
-  arc.stop_forward = follow(lead, z0, axis, fixed, dir, arc.id, fwd, e_f);
-  if (arc.stop_forward.kind == StopKind::closed) {
-    arc.closed = true;
-    arc.stop_backward = {StopKind::closed};
-  } else if (both_ways) {
-    arc.stop_backward = follow(lead, z0, axis, fixed, {-dir[0], -dir[1]}, arc.id, bwd, e_b);
-  } else {
-    arc.stop_backward = {from_end_point >= 0 ? StopKind::end_point : StopKind::start};
-    e_b = from_end_point;
-  }
-  std::reverse(bwd.begin(), bwd.end());
-  arc.vertices = bwd;
-  arc.vertices.push_back(v0);
-  arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
-  if (arc.closed) arc.vertices.push_back(v0);
-  if (e_b >= 0) arc.end_points.push_back(e_b);
-  if (e_f >= 0) arc.end_points.push_back(e_f);
-  if (from_end_point >= 0) {
-    auto& arcs = rep_.end_points[from_end_point].arcs;
-    if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
-  }
+  this->follow_both_ways(arc, v0, both_ways, from_end_point, [&](double sign, std::vector<Vertex>& out, int& end) {
+    return follow(lead, z0, axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, out, end);
+  });
   say("continuation", "arc " + std::to_string(arc.id) + " (" + leading_name(lead) + "): " +
                           std::to_string(arc.vertices.size()) + " vertices, stops " + to_string(arc.stop_forward) + " / " +
                           to_string(arc.stop_backward));
@@ -1027,24 +1007,11 @@ Report RedundantTracer<n>::run() {
   rep_.timings["regions"] = seconds_since(t0);
   rep_.timings["total"] = seconds_since(t_all);
 
-  long vertices = 0, certified = 0;
-  for (const Arc& a : rep_.arcs)
-    for (const Vertex& v : a.vertices) {
-      ++vertices;
-      certified += v.certified;
-    }
-  rep_.counts["arcs"] = long(rep_.arcs.size());
   rep_.counts["border_arcs"] = long(rep_.arcs.size());
   rep_.counts["singular_curves"] = 0;
-  rep_.counts["vertices"] = vertices;
-  rep_.counts["certified_vertices"] = certified;
-  rep_.counts["end_points"] = long(rep_.end_points.size());
   if (!opt_.crossings) rep_.counts["crossings"] = 0;
-  rep_.counts["singular_points"] = long(rep_.singular_points.size());
-  rep_.counts["regions"] = long(rep_.regions.size());
-  rep_.counts["kantorovich_tests"] = tests_;
   rep_.notes.push_back("n > 6: singular curves are not traced; singular points met are listed");
-  if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
+  this->count_and_close();
   return rep_;
 }
 

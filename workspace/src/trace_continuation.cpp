@@ -128,29 +128,9 @@ void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& 
   p0[axis] = z0[Q];
   p0[1 - axis] = fixed;
   const Vertex v0 = make_vertex(p0[0], p0[1], z0.data(), Q, false, residual_of(fam.make(axis, fixed, z0), z0));
-  std::vector<Vertex> fwd, bwd;
-  int e_f = -1, e_b = -1;
-  arc.stop_forward = follow(fam, z0, axis, fixed, dir, arc.id, branch, {c}, fwd, e_f, &seeds_);
-  if (arc.stop_forward.kind == StopKind::closed) {
-    arc.closed = true;
-    arc.stop_backward = {StopKind::closed};
-  } else if (both_ways) {
-    arc.stop_backward = follow(fam, z0, axis, fixed, {-dir[0], -dir[1]}, arc.id, branch, {c}, bwd, e_b, &seeds_);
-  } else {
-    arc.stop_backward = {from_end_point >= 0 ? StopKind::end_point : StopKind::start};
-    e_b = from_end_point;
-  }
-  std::reverse(bwd.begin(), bwd.end());
-  arc.vertices = bwd;
-  arc.vertices.push_back(v0);
-  arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
-  if (arc.closed) arc.vertices.push_back(v0);
-  if (e_b >= 0) arc.end_points.push_back(e_b);
-  if (e_f >= 0) arc.end_points.push_back(e_f);
-  if (from_end_point >= 0) {
-    auto& arcs = rep_.end_points[from_end_point].arcs;
-    if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
-  }
+  follow_both_ways(arc, v0, both_ways, from_end_point, [&](double sign, std::vector<Vertex>& out, int& end) {
+    return follow(fam, z0, axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, branch, {c}, out, end, &seeds_);
+  });
   say("continuation", "arc " + std::to_string(arc.id) + " " + to_string(arc.kind) + " " + std::to_string(cons_[c].lead.cable) +
                           " (branch " + std::to_string(branch) + "): " + std::to_string(arc.vertices.size()) +
                           " vertices, stops " + to_string(arc.stop_forward) + " / " + to_string(arc.stop_backward));

@@ -101,20 +101,9 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     dir[s.axis] = dz(2 * Q);
     const double dn = std::hypot(dir[0], dir[1]);
     dir = {dir[0] / dn, dir[1] / dn};
-    std::vector<Vertex> fwd, bwd;
-    int e1, e2;
-    arc.stop_forward = follow(fam, z, s.axis, fixed, dir, arc.id, s.branch, {}, fwd, e1, nullptr);
-    if (arc.stop_forward.kind == StopKind::closed) {
-      arc.closed = true;
-      arc.stop_backward = {StopKind::closed};
-    } else {
-      arc.stop_backward = follow(fam, z, s.axis, fixed, {-dir[0], -dir[1]}, arc.id, s.branch, {}, bwd, e2, nullptr);
-    }
-    std::reverse(bwd.begin(), bwd.end());
-    arc.vertices = bwd;
-    arc.vertices.push_back(v0);
-    arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
-    if (arc.closed) arc.vertices.push_back(v0);
+    follow_both_ways(arc, v0, true, -1, [&](double sign, std::vector<Vertex>& out, int& end) {
+      return follow(fam, z, s.axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, s.branch, {}, out, end, nullptr);
+    });
     say("singular", "curve " + std::to_string(arc.id) + " from " + s.source + ": " + std::to_string(arc.vertices.size()) +
                         " vertices, stops " + to_string(arc.stop_forward) + " / " + to_string(arc.stop_backward));
     rep_.arcs.push_back(std::move(arc));

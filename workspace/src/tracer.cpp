@@ -102,24 +102,11 @@ Report Tracer::run() {
   rep_.timings["regions"] = seconds_since(t0);
   rep_.timings["total"] = seconds_since(t_all);
 
-  long vertices = 0, certified = 0;
-  for (const Arc& a : rep_.arcs)
-    for (const Vertex& v : a.vertices) {
-      ++vertices;
-      certified += v.certified;
-    }
-  rep_.counts["arcs"] = long(rep_.arcs.size());
   rep_.counts["border_arcs"] = border_arcs;
   rep_.counts["singular_curves"] = long(rep_.arcs.size()) - border_arcs;
-  rep_.counts["vertices"] = vertices;
-  rep_.counts["certified_vertices"] = certified;
-  rep_.counts["end_points"] = long(rep_.end_points.size());
   rep_.counts["fold_ends"] = long(fold_ends_.size());
   rep_.counts["crossings"] = long(rep_.crossings.size());
-  rep_.counts["singular_points"] = long(rep_.singular_points.size());
-  rep_.counts["regions"] = long(rep_.regions.size());
-  rep_.counts["kantorovich_tests"] = tests_;
-  if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
+  count_and_close();
   return rep_;
 }
 

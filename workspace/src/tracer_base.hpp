@@ -70,6 +70,54 @@ class TracerBase {
     return v;
   }
 
+  // A curve of the border from its vertex v0: followed one way (go(+1, out, end_point), along its
+  // direction) and, unless it closed, the other way (go(-1, ...)) when both_ways; else it starts
+  // at end-point from_end_point (-1: at the start pose). Fills the arc's vertices, stops and
+  // end-points, and lists it with from_end_point.
+  template <class Go>
+  void follow_both_ways(Arc& arc, const Vertex& v0, bool both_ways, int from_end_point, Go&& go) {
+    std::vector<Vertex> fwd, bwd;
+    int e_f = -1, e_b = -1;
+    arc.stop_forward = go(1.0, fwd, e_f);
+    if (arc.stop_forward.kind == StopKind::closed) {
+      arc.closed = true;
+      arc.stop_backward = {StopKind::closed};
+    } else if (both_ways) {
+      arc.stop_backward = go(-1.0, bwd, e_b);
+    } else {
+      arc.stop_backward = {from_end_point >= 0 ? StopKind::end_point : StopKind::start};
+      e_b = from_end_point;
+    }
+    std::reverse(bwd.begin(), bwd.end());
+    arc.vertices = bwd;
+    arc.vertices.push_back(v0);
+    arc.vertices.insert(arc.vertices.end(), fwd.begin(), fwd.end());
+    if (arc.closed) arc.vertices.push_back(v0);
+    if (e_b >= 0) arc.end_points.push_back(e_b);
+    if (e_f >= 0) arc.end_points.push_back(e_f);
+    if (from_end_point >= 0) {
+      auto& arcs = rep_.end_points[from_end_point].arcs;
+      if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
+    }
+  }
+  // The counts of the report that every tracer fills the same way, and the note of a --float run.
+  void count_and_close() {
+    long vertices = 0, certified = 0;
+    for (const Arc& a : rep_.arcs)
+      for (const Vertex& v : a.vertices) {
+        ++vertices;
+        certified += v.certified;
+      }
+    rep_.counts["arcs"] = long(rep_.arcs.size());
+    rep_.counts["vertices"] = vertices;
+    rep_.counts["certified_vertices"] = certified;
+    rep_.counts["end_points"] = long(rep_.end_points.size());
+    rep_.counts["singular_points"] = long(rep_.singular_points.size());
+    rep_.counts["regions"] = long(rep_.regions.size());
+    rep_.counts["kantorovich_tests"] = tests_;
+    if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
+  }
+
   TraceOptions opt_;
   CdprModel model_;
   std::vector<Constraint> cons_;

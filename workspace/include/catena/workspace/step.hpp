@@ -68,6 +68,20 @@ Eigen::Matrix<double, int(NN), 1> parameter_derivative(const Make& make, double 
   return -lu.solve(dF);
 }
 
+// Whether Newton's point zn lies in the ball of radius r0 around the tested point zp, in the
+// test's scaled unknowns (scale rounded to powers of two, as the test rounds it): then zn
+// approximates the zero the test proved, and the step counts as certified.
+template <std::size_t N>
+bool in_kantorovich_ball(const std::array<double, N>& zn, const std::array<double, N>& zp,
+                         const std::vector<double>& scale, double r0) {
+  double dist = 0.0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const double d = std::exp2(std::round(std::log2(scale[k])));
+    dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
+  }
+  return dist <= r0 * (1.0 + 1e-9) + 1e-13;
+}
+
 template <class Make, std::size_t NN>
 StepResult<NN> continuation_step(const Make& make, double p, const std::array<double, NN>& z,
                                  const Eigen::Matrix<double, int(NN), 1>& dzdp, double eps0,
@@ -91,13 +105,8 @@ StepResult<NN> continuation_step(const Make& make, double p, const std::array<do
       std::array<double, N> zn = zp;
       const NewtonResult nr = newton(sys, zn, opt.newton);
       if (!nr.converged) continue;
-      double dist = 0.0;
-      for (int k = 0; k < N; ++k) {
-        const double d = std::exp2(std::round(std::log2(scale[k])));
-        dist = std::max(dist, std::fabs(zn[k] - zp[k]) / d);
-      }
       r.ok = true;
-      r.certified = dist <= kr.r0 * (1.0 + 1e-9) + 1e-13;
+      r.certified = in_kantorovich_ball(zn, zp, scale, kr.r0);
       r.r0 = kr.r0;
       r.eps = eps;
       r.z = zn;
