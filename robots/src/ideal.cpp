@@ -9,17 +9,23 @@
 
 namespace catena {
 
-Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& m, const Eigen::Vector3d& C, std::vector<double>* length) {
-  Eigen::MatrixXd W(6, m.n());
-  if (length) length->resize(m.n());
-  for (int i = 0; i < m.n(); ++i) {
-    const Eigen::Vector3d AB = m.A[i] - (C + m.r[i]);
+Eigen::MatrixXd ideal_wrench_matrix(const std::vector<Eigen::Vector3d>& A, const std::vector<Eigen::Vector3d>& r,
+                                    const Eigen::Vector3d& C, std::vector<double>* length) {
+  const int n = int(A.size());
+  Eigen::MatrixXd W(6, n);
+  if (length) length->resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d AB = A[i] - (C + r[i]);
     if (length) (*length)[i] = AB.norm();
     const Eigen::Vector3d e = AB.normalized();
     W.block<3, 1>(0, i) = e;
-    W.block<3, 1>(3, i) = m.r[i].cross(e);
+    W.block<3, 1>(3, i) = r[i].cross(e);
   }
   return W;
+}
+
+Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& m, const Eigen::Vector3d& C, std::vector<double>* length) {
+  return ideal_wrench_matrix(m.A, m.r, C, length);
 }
 
 std::vector<double> ideal_q(const CdprModel& m, const Eigen::Vector3d& C, const Eigen::VectorXd& t) {

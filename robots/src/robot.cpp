@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "catena/robots/ideal.hpp"
 #include "catena/robots/json_input.hpp"
 #include "catena/robots/robot_json.hpp"
 #include "catena/robots/robot_checks.hpp"
@@ -251,15 +252,13 @@ std::string pose_check(const Robot& r, const Eigen::Vector3d& C, const Eigen::Ve
   const Eigen::Matrix3d R = rotation_rpy(rpy);
   const int n = r.n();
   // A suspended robot: every winch above its attachment point.
-  Eigen::MatrixXd W(6, n);
+  std::vector<Eigen::Vector3d> rb(n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d B = C + R * r.b[i];
+    rb[i] = R * r.b[i];
+    const Eigen::Vector3d B = C + rb[i];
     if (!(r.A[i].z() > B.z()) && (cable = i) >= 0)
       return "cable " + std::to_string(i + 1) + ": A is not above B (A_z = " + number_text(r.A[i].z()) +
              " m, B_z = " + number_text(B.z()) + " m)";
-    const Eigen::Vector3d e = (r.A[i] - B).normalized();
-    W.block<3, 1>(0, i) = e;
-    W.block<3, 1>(3, i) = (R * r.b[i]).cross(e);
   }
   // Every cable pulls towards its anchor and gravity is vertical: with every attachment point on one
   // side of every anchor (in x or in y) the horizontal forces cannot balance.
@@ -277,7 +276,7 @@ std::string pose_check(const Robot& r, const Eigen::Vector3d& C, const Eigen::Ve
              number_text(a_lo) + ", " + number_text(a_hi) + "] m): no equilibrium";
   }
   // The cables' lines constrain all six degrees of freedom (not all through one point, say).
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(W).singularValues();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(ideal_wrench_matrix(r.A, rb, C)).singularValues();
   if (!(sv(5) > 1e-9 * sv(0)))
     return "the cables' lines do not constrain the platform's six degrees of freedom (their wrench matrix is "
            "singular: anchors or attachment points coincide or line up)";

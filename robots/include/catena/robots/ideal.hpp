@@ -3,7 +3,7 @@
 // tension, e_i = (A_i - B_i) / |A_i - B_i|, w = (f_ext, m_ext). The paper compares its sagging
 // cables with this model (--ideal), and every IK of the toolkit starts from it.
 //
-//   ideal_wrench_matrix(model, C [, length])
+//   ideal_wrench_matrix(model, C [, length]), ideal_wrench_matrix(A, r, C [, length])
 //                     W, 6 x n; with `length`, also the cable lengths |A_i - B_i| (m).
 //   ideal_q(model, C, t)
 //                     the unknowns q (model.hpp layout) of straight cables with tensions t:
@@ -32,6 +32,10 @@ namespace catena {
 
 Eigen::MatrixXd ideal_wrench_matrix(const CdprModel& model, const Eigen::Vector3d& C,
                                     std::vector<double>* length = nullptr);
+// The same from the anchors A_i and the attachment offsets r_i = R b_i (world frame), for a robot
+// that has no model yet (its file's checks).
+Eigen::MatrixXd ideal_wrench_matrix(const std::vector<Eigen::Vector3d>& A, const std::vector<Eigen::Vector3d>& r,
+                                    const Eigen::Vector3d& C, std::vector<double>* length = nullptr);
 
 std::vector<double> ideal_q(const CdprModel& model, const Eigen::Vector3d& C, const Eigen::VectorXd& t);
 
