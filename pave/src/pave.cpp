@@ -445,7 +445,7 @@ Paving pave(const Robot& robot, const workspace::TraceOptions& opt, const Paving
     for (const auto& c : model.cable) sagging = sagging && !c.ideal;
     if (sagging) {
       IkEnumerationOptions eo;
-      eo.L_max = verify::length_bound(out.slice);
+      eo.L_max = workspace::length_bound(out.slice);
       const IkEnumeration e = enumerate_ik(model, Eigen::Vector3d(out.slice.start_x, out.slice.start_y, opt.z),
                                            out.slice.T, eo);
       for (const auto& s : e.solutions) start.push_back(s.q);

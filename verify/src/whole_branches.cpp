@@ -7,6 +7,7 @@
 // solution of n > 6 cables that the redundant tracer starts from: branch 0 only.
 #include <algorithm>
 
+#include "catena/report/slice_constraints.hpp"
 #include "catena/robots/ik_enumeration.hpp"
 #include "whole.hpp"
 
@@ -23,7 +24,7 @@ void check_branches(const Whole& w, std::vector<ItemResult>& out) {
   std::string how = "one IK solution at the start pose";
   if (r.cables == 6 && r.slice.model == workspace::CableModel::sagging) {
     IkEnumerationOptions eo;
-    eo.L_max = r.slice.L_max > 0.0 ? r.slice.L_max : 100.0;
+    eo.L_max = workspace::length_bound(r.slice);
     eo.threads = std::max(1, w.opt.threads);
     const IkEnumeration en = enumerate_ik(w.model, {r.slice.start_x, r.slice.start_y, r.slice.z}, r.slice.T, eo);
     count = int(en.solutions.size());

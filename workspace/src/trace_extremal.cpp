@@ -18,7 +18,7 @@ std::vector<Qv> Tracer::start_solutions() {
     return sols;
   }
   IkEnumerationOptions eo;
-  eo.L_max = std::isfinite(opt_.L_max) ? opt_.L_max : 100.0;
+  eo.L_max = length_bound(rep_.slice);
   eo.threads = opt_.threads;
   say("extremal", "enumerating the IK solutions at the start pose (L0 <= " + std::to_string(eo.L_max) + " m)");
   const IkEnumeration en = enumerate_ik(model_, C, opt_.T, eo);

@@ -18,6 +18,11 @@ namespace catena::workspace {
 // An ideal cable's IK degenerates as its tension vanishes: its lower bound is a border too.
 inline constexpr double kSlackTension = 1.0;  // [N]
 
+// The bound on the unstrained lengths in the workspace's definition when the slice has no length
+// limit: the IK enumerations and the paving search L0 up to it.
+inline constexpr double kLengthBoundWithoutLimit = 100.0;  // [m]
+inline double length_bound(const Slice& s) { return s.L_max > 0.0 ? s.L_max : kLengthBoundWithoutLimit; }
+
 struct SliceConstraint {
   Leading lead;       // the report's name: kind and cable (1-based)
   Limit lim;          // the model's residual (robots/model.hpp)

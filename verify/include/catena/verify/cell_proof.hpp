@@ -27,10 +27,7 @@
 
 namespace catena::verify {
 
-// The unstrained lengths of the workspace's definition when the slice has no length limit.
-inline constexpr double kLengthBoundWithoutLimit = 100.0;  // [m]
-
-inline double length_bound(const workspace::Slice& s) { return s.L_max > 0.0 ? s.L_max : kLengthBoundWithoutLimit; }
+using workspace::length_bound;
 
 // The sub-boxes per axis over which the chord's residual is enclosed (parametric_krawczyk's splits).
 inline constexpr int kResidualSplits = 4;
