@@ -59,8 +59,9 @@ std::vector<std::array<int, k>> subsets(int n) {
 }
 
 template <int n>
-class RedundantTracer : detail::TracerBase<n> {
-  using Base = detail::TracerBase<n>;
+class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
+  using Base = detail::TracerBase<n, RedundantTracer<n>>;
+  friend Base;
   using Base::cons_, Base::model_, Base::opt_, Base::rep_, Base::sopt_, Base::tests_;
   using Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
 
@@ -77,14 +78,7 @@ class RedundantTracer : detail::TracerBase<n> {
   Report run();
 
  private:
-  struct Extremal {
-    std::vector<int> leading;  // K constraint indices, sorted
-    Z z;
-    int axis;
-    double fixed;
-    std::string dir;
-    bool certified;
-  };
+  using typename Base::Extremal;
   struct Candidate {
     int subset = -1;
     double eps = 0.0;       // the step tried (signed)
@@ -138,9 +132,9 @@ class RedundantTracer : detail::TracerBase<n> {
   int solve_end_point(const std::vector<int>& lead, int c_other, const double* q_guess, double x, double y, int arc);
   Stop follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
                      std::vector<Vertex>& out, int& end_point);
-  void trace_arc_from(const std::vector<int>& lead, const Z& z0, int axis, double fixed, const std::string& start,
-                      bool both_ways, P2 dir, int from_end_point);
-  bool on_traced_arc(const std::vector<int>& lead, double x, double y, const Qv& q) const;
+  void trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
+                      const std::string& start, bool both_ways, P2 dir, int from_end_point);
+  bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
   void completion();
   double margin_at(double x, double y) const;
   bool inside_witness(double x, double y) const;
@@ -429,7 +423,7 @@ void RedundantTracer<n>::extremal_search(const Qv& q0, int axis, double sign, st
       }
       say("extremal", dir + ": border point (" + leading_name(lead) + ") at " + (axis == 0 ? "x = " : "y = ") +
                           std::to_string(z[Q]) + " after " + std::to_string(moves) + " moves" + (cert ? ", certified" : ""));
-      out.push_back({lead, z, axis, fixed, dir, cert && certified});
+      out.push_back({0, lead, z, axis, fixed, dir, cert && certified});
       return;
     }
     const double moved = std::fabs(p - p_before);
@@ -516,10 +510,11 @@ Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, dou
 }
 
 template <int n>
-bool RedundantTracer<n>::on_traced_arc(const std::vector<int>& lead, double x, double y, const Qv& q) const {
+bool RedundantTracer<n>::on_traced_arc(int branch, const std::vector<int>& lead, double x, double y,
+                                       const Qv& q) const {
   const std::vector<double> qv(q.begin(), q.end());
   for (const Arc& a : rep_.arcs) {
-    if (arc_leading_.at(a.id) != lead) continue;
+    if (a.branch != branch || arc_leading_.at(a.id) != lead) continue;
     for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
       const Vertex& u = a.vertices[k];
       const Vertex& w = a.vertices[k + 1];
@@ -531,11 +526,11 @@ bool RedundantTracer<n>::on_traced_arc(const std::vector<int>& lead, double x, d
 }
 
 template <int n>
-void RedundantTracer<n>::trace_arc_from(const std::vector<int>& lead, const Z& z0, int axis, double fixed,
+void RedundantTracer<n>::trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
                                         const std::string& start, bool both_ways, P2 dir, int from_end_point) {
   Arc arc;
   arc.id = int(rep_.arcs.size());
-  arc.branch = 0;
+  arc.branch = branch;
   arc.kind = cons_[lead[0]].lead.kind;
   for (int c : lead) arc.leading.push_back(cons_[c].lead);
   arc.start = start;
@@ -609,7 +604,7 @@ void RedundantTracer<n>::completion() {
       const double dn = std::hypot(dir[0], dir[1]);
       dir = {dir[0] / dn, dir[1] / dn};
       say("completion", "end-point " + std::to_string(e.id) + " starts the arc (" + leading_name(lead) + ")");
-      trace_arc_from(lead, z, axis, fixed, "end-point " + std::to_string(e.id), false, dir, e.id);
+      trace_arc_from(0, lead, z, axis, fixed, "end-point " + std::to_string(e.id), false, dir, e.id);
       if (int(rep_.arcs.size()) >= opt_.max_arcs) {
         rep_.notes.push_back("completion stopped at max_arcs = " + std::to_string(opt_.max_arcs));
         break;
@@ -949,21 +944,7 @@ Report RedundantTracer<n>::run() {
   long tests_before = tests_;
 
   t0 = Clock::now();
-  for (const Extremal& e : extremal) {
-    Qv q;
-    std::copy(e.z.begin(), e.z.begin() + Q, q.begin());
-    P2 at;
-    at[e.axis] = e.z[Q];
-    at[1 - e.axis] = e.fixed;
-    if (on_traced_arc(e.leading, at[0], at[1], q)) {
-      say("continuation", "extremal pose " + e.dir + " lies on an arc already traced");
-      continue;
-    }
-    P2 dir{0.0, 0.0};
-    dir[1 - e.axis] = 1.0;
-    trace_arc_from(e.leading, e.z, e.axis, e.fixed, "extremal " + e.dir + (e.certified ? "" : " (uncertified)"), true,
-                   dir, -1);
-  }
+  this->continue_from(extremal);
   rep_.counts["first_arcs"] = long(rep_.arcs.size());
   rep_.timings["continuation"] = seconds_since(t0);
   rep_.counts["kantorovich_tests_continuation"] = tests_ - tests_before;

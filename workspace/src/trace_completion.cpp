@@ -40,7 +40,7 @@ void Tracer::completion() {
       const double dn = std::hypot(dir[0], dir[1]);
       dir = {dir[0] / dn, dir[1] / dn};
       say("completion", "end-point " + std::to_string(e.id) + " starts the arc of " + to_string(l.kind) + " " + std::to_string(l.cable));
-      trace_arc_from(e.branch, c, z, 0, e.y, "end-point " + std::to_string(e.id), false, dir, e.id);
+      trace_arc_from(e.branch, {c}, z, 0, e.y, "end-point " + std::to_string(e.id), false, dir, e.id);
       if (int(rep_.arcs.size()) >= opt_.max_arcs) {
         rep_.notes.push_back("completion stopped at max_arcs = " + std::to_string(opt_.max_arcs));
         break;

@@ -89,7 +89,8 @@ Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, doub
                               tests_);
 }
 
-bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) const {
+bool Tracer::on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const {
+  const int c = lead[0];
   // Compare q with the chord's interpolation at the nearest point, in units of the floors
   // (10 N, 1 m): a relative distance blows up where a force passes near 0 (cable 6 near the S4/S5
   // end-point), which made --float trace S5 twice. The sheets of the IK differ by metres of L0.
@@ -114,8 +115,9 @@ bool Tracer::on_traced_arc(int branch, int c, double x, double y, const Qv& q) c
   return false;
 }
 
-void Tracer::trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z0, int axis, double fixed,
-                            const std::string& start, bool both_ways, P2 dir, int from_end_point) {
+void Tracer::trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z0, int axis,
+                            double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point) {
+  const int c = lead[0];
   const ArcFamily fam{&model_, {cons_[c].lim}, opt_.z};
   Arc arc;
   arc.id = int(rep_.arcs.size());

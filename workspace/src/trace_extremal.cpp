@@ -96,7 +96,7 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
         ko.scale = unknown_scale(z, q_floor(1));
         const bool cert = opt_.certified && kantorovich(arc, z, ko).certified();
         ++tests_;
-        out.push_back({branch, c, z, axis, fixed, dir, cert && all_certified});
+        out.push_back({branch, {c}, z, axis, fixed, dir, cert && all_certified});
       } else {
         rep_.notes.push_back("extremal search " + dir + " on branch " + std::to_string(branch) +
                              ": Newton did not land on the arc of " + to_string(cons_[c].lead.kind) + " " +

@@ -44,7 +44,7 @@ Report Tracer::run() {
   }
   {
     std::string lead;
-    for (const Extremal& e : extremal) lead += " " + e.dir + ":" + to_string(cons_[e.constraint].lead.kind) + std::to_string(cons_[e.constraint].lead.cable);
+    for (const Extremal& e : extremal) lead += " " + e.dir + ":" + to_string(cons_[e.leading[0]].lead.kind) + std::to_string(cons_[e.leading[0]].lead.cable);
     say("extremal", std::to_string(extremal.size()) + " extremal poses:" + lead);
   }
   rep_.counts["extremal_poses"] = long(extremal.size());
@@ -52,21 +52,7 @@ Report Tracer::run() {
 
   // ---- III-B: continuation from the extremal poses ----
   t0 = Clock::now();
-  for (const Extremal& e : extremal) {
-    Qv q;
-    std::copy(e.z.begin(), e.z.begin() + Q, q.begin());
-    P2 at;
-    at[e.axis] = e.z[Q];
-    at[1 - e.axis] = e.fixed;
-    if (on_traced_arc(e.branch, e.constraint, at[0], at[1], q)) {
-      say("continuation", "extremal pose " + e.dir + " lies on an arc already traced");
-      continue;
-    }
-    P2 dir{0.0, 0.0};
-    dir[1 - e.axis] = 1.0;  // either way: the first step follows the tangent
-    trace_arc_from(e.branch, e.constraint, e.z, e.axis, e.fixed, "extremal " + e.dir + (e.certified ? "" : " (uncertified)"),
-                   true, dir, -1);
-  }
+  continue_from(extremal);
   rep_.counts["first_arcs"] = long(rep_.arcs.size());
   rep_.timings["continuation"] = seconds_since(t0);
 

@@ -19,12 +19,24 @@
 
 namespace catena::workspace::detail {
 
-template <int n>
+// Derived: the tracer (CRTP), whose on_traced_arc and trace_arc_from the stages call.
+template <int n, class Derived>
 class TracerBase {
  public:
   static constexpr int Q = 3 * n;
 
  protected:
+  // A pose where a motion from the start pose met the border (III-A): the first arc's start.
+  struct Extremal {
+    int branch;                   // the IK branch it was found on
+    std::vector<int> leading;     // the constraints at their bound (indices, sorted)
+    std::array<double, Q + 1> z;  // (q, free coordinate)
+    int axis;                     // the free axis
+    double fixed;                 // the other coordinate
+    std::string dir;              // the motion: x+, x-, y+, y-
+    bool certified;
+  };
+
   TracerBase(const Robot& robot, const TraceOptions& opt)
       : opt_(opt), model_(traced_robot(robot, opt), opt.rpy), cons_(border_constraints(opt, model_)),
         sopt_(step_options(opt)) {
@@ -100,6 +112,24 @@ class TracerBase {
       if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
     }
   }
+  // III-B: the arc through each extremal pose, unless one already traced passes through it.
+  void continue_from(const std::vector<Extremal>& extremal) {
+    for (const Extremal& e : extremal) {
+      std::array<double, Q> q;
+      std::copy(e.z.begin(), e.z.begin() + Q, q.begin());
+      P2 at;
+      at[e.axis] = e.z[Q];
+      at[1 - e.axis] = e.fixed;
+      if (self().on_traced_arc(e.branch, e.leading, at[0], at[1], q)) {
+        say("continuation", "extremal pose " + e.dir + " lies on an arc already traced");
+        continue;
+      }
+      P2 dir{0.0, 0.0};
+      dir[1 - e.axis] = 1.0;  // either way: the first step follows the tangent
+      self().trace_arc_from(e.branch, e.leading, e.z, e.axis, e.fixed,
+                            "extremal " + e.dir + (e.certified ? "" : " (uncertified)"), true, dir, -1);
+    }
+  }
   // The counts of the report that every tracer fills the same way, and the note of a --float run.
   void count_and_close() {
     long vertices = 0, certified = 0;
@@ -117,6 +147,8 @@ class TracerBase {
     rep_.counts["kantorovich_tests"] = tests_;
     if (!opt_.certified) rep_.notes.push_back("--float: fixed step, no Kantorovich test; no vertex is certified");
   }
+
+  Derived& self() { return static_cast<Derived&>(*this); }
 
   TraceOptions opt_;
   CdprModel model_;

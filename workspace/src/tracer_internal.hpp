@@ -80,7 +80,9 @@ struct SingularFamily {
   }
 };
 
-class Tracer : detail::TracerBase<n> {
+class Tracer : detail::TracerBase<n, Tracer> {
+  friend class detail::TracerBase<n, Tracer>;
+
  public:
   Tracer(const Robot& robot, const TraceOptions& opt) : TracerBase(robot, opt) {
     if (model_.n() != n) throw std::invalid_argument("the tracer handles robots with 6 cables; " + robot.name + " has " + std::to_string(model_.n()));
@@ -89,15 +91,6 @@ class Tracer : detail::TracerBase<n> {
   Report run();
 
  private:
-  struct Extremal {
-    int branch;
-    int constraint;
-    std::array<double, Q + 1> z;  // (q, free coordinate)
-    int axis;                     // free axis
-    double fixed;
-    std::string dir;
-    bool certified;
-  };
   struct Seed {  // a singular point to start a singular curve from
     int branch;
     double x, y;
@@ -130,9 +123,9 @@ class Tracer : detail::TracerBase<n> {
   Stop follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
                      int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
                      std::vector<Seed>* seeds);
-  void trace_arc_from(int branch, int c, const std::array<double, Q + 1>& z, int axis, double fixed,
-                      const std::string& start, bool both_ways, P2 dir, int from_end_point);
-  bool on_traced_arc(int branch, int c, double x, double y, const Qv& q) const;
+  void trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z, int axis,
+                      double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point);
+  bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
   void completion();
   void crossings(std::vector<Seed>& seeds);
   void probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seeds);
