@@ -30,6 +30,19 @@ inline std::vector<double> q_floor(int n, int extra) {
   return f;
 }
 
+// The relative distance of two IK solutions over their first Q unknowns (fewer if either is
+// shorter), with the floors of q_floor (10 N, 1 m): a nearly slack cable (a force near 0) must not
+// make two close solutions look far apart.
+inline double q_distance(const double* a, const double* b, int Q) {
+  double d = 0.0;
+  for (int k = 0; k < Q; ++k)
+    d = std::max(d, std::fabs(a[k] - b[k]) / std::max({std::fabs(a[k]), std::fabs(b[k]), k % 3 == 2 ? 1.0 : 10.0}));
+  return d;
+}
+inline double q_distance(const std::vector<double>& a, const std::vector<double>& b, int Q) {
+  return q_distance(a.data(), b.data(), std::min({Q, int(a.size()), int(b.size())}));
+}
+
 // An arc of K leading constraints (BorderSystem<n, K>: one free coordinate).
 template <int n, int K>
 struct ArcFamily {

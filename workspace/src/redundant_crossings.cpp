@@ -12,20 +12,12 @@
 #include "catena/solvers/newton.hpp"
 #include "catena/workspace/geometry.hpp"
 #include "catena/workspace/step.hpp"
+#include "follow.hpp"
 #include "redundant_systems.hpp"
 
 namespace catena::workspace::detail {
 
 namespace {
-
-// Relative distance of two IK solutions with floors 10 N (forces) and 1 m (lengths), as the
-// tracers compare them: a nearly slack cable must not make two close solutions look far apart.
-double q_distance(const double* a, const double* b, int Q) {
-  double d = 0.0;
-  for (int k = 0; k < Q; ++k)
-    d = std::max(d, std::fabs(a[k] - b[k]) / std::max({std::fabs(a[k]), std::fabs(b[k]), k % 3 == 2 ? 1.0 : 10.0}));
-  return d;
-}
 
 // Two IK solutions are one when they agree to this (relative, floored) distance. Along an arc
 // the solution changes by about 0.3 per metre (COGIRO), so 1e-3 is a millimetre of arc.

@@ -63,7 +63,7 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   using Base = detail::TracerBase<n, RedundantTracer<n>>;
   friend Base;
   using Base::cons_, Base::model_, Base::opt_, Base::rep_, Base::sopt_, Base::tests_;
-  using Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
+  using Base::end_constraints_, Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
 
  public:
   static constexpr int Q = 3 * n;
@@ -129,7 +129,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   int move(double& p, Qv& q, std::vector<int>& active, int axis, double sign, double fixed, double eps0,
            bool& certified, Z& border);
   void extremal_search(const Qv& q0, int axis, double sign, std::vector<Extremal>& out);
-  int solve_end_point(const std::vector<int>& lead, int c_other, const double* q_guess, double x, double y, int arc);
   Stop follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
                      std::vector<Vertex>& out, int& end_point);
   void trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
@@ -144,7 +143,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   void classify();
 
   std::map<int, std::vector<int>> arc_leading_;  // arc id -> sorted constraint indices
-  std::map<int, std::vector<int>> end_leading_;  // end-point id -> sorted constraint indices
   std::vector<std::vector<int>> kkt_;             // per arc, local_kkt_sign at each vertex
   // The last certified move of the extremal search (move<a>): where it started, its fixed
   // cables (subset) and active constraints, the point and tangent there; and the step its test
@@ -159,12 +157,7 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   double next_eps_ = 0.0;
 };
 
-double q_distance(const std::vector<double>& a, const std::vector<double>& b, int Q) {
-  double d = 0.0;
-  for (int k = 0; k < Q && k < int(a.size()) && k < int(b.size()); ++k)
-    d = std::max(d, std::fabs(a[k] - b[k]) / std::max({std::fabs(a[k]), std::fabs(b[k]), 1.0}));
-  return d;
-}
+using detail::q_distance;
 
 template <int n>
 typename RedundantTracer<n>::Qv RedundantTracer<n>::start_solution() {
@@ -434,53 +427,6 @@ void RedundantTracer<n>::extremal_search(const Qv& q0, int axis, double sign, st
 }
 
 template <int n>
-int RedundantTracer<n>::solve_end_point(const std::vector<int>& lead, int c_other, const double* q_guess, double x,
-                                        double y, int arc) {
-  std::vector<int> all = lead;
-  all.push_back(c_other);
-  std::sort(all.begin(), all.end());
-  std::array<Limit, K + 1> lim;
-  for (int j = 0; j <= K; ++j) lim[j] = cons_[all[j]].lim;
-  const EndSys sys(model_, lim, Eigen::Vector3d(0, 0, opt_.z));
-  std::array<double, Q + 2> z;
-  std::copy(q_guess, q_guess + Q, z.begin());
-  z[Q] = x;
-  z[Q + 1] = y;
-  NewtonOptions no;
-  no.damped = true;
-  const NewtonResult nr = newton(sys, z, no);
-  if (!nr.converged || !fx_positive(z.data())) return -1;
-  if (std::hypot(z[Q] - x, z[Q + 1] - y) > 4.0 * opt_.step) return -1;
-  if (!inside_except(z.data(), all)) return -1;
-  const std::vector<double> q(z.begin(), z.begin() + Q);
-  int id = -1;
-  for (const EndPoint& e : rep_.end_points)
-    if (end_leading_[e.id] == all && std::hypot(e.x - z[Q], e.y - z[Q + 1]) < 1e-6 && q_distance(e.q, q, Q) < 1e-5)
-      id = e.id;
-  if (id < 0) {
-    EndPoint e;
-    e.id = int(rep_.end_points.size());
-    e.branch = 0;
-    e.x = z[Q];
-    e.y = z[Q + 1];
-    e.q = q;
-    for (int c : all) e.leading.push_back(cons_[c].lead);
-    if (opt_.certified) {
-      KantorovichOptions ko;
-      ko.scale = unknown_scale(z, q_floor({}, 2));
-      e.certified = kantorovich(sys, z, ko).certified();
-      ++tests_;
-    }
-    end_leading_[e.id] = all;
-    rep_.end_points.push_back(e);
-    id = e.id;
-  }
-  auto& arcs = rep_.end_points[id].arcs;
-  if (std::find(arcs.begin(), arcs.end(), arc) == arcs.end()) arcs.push_back(arc);
-  return id;
-}
-
-template <int n>
 Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
                                 std::vector<Vertex>& out, int& end_point) {
   // What follow_curve asks of the tracer (follow.hpp).
@@ -489,7 +435,12 @@ Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, dou
     const std::vector<int>& lead;
     int arc_id;
     auto first_violated(const double* z_old, const double* z_new) const { return t.first_violated(z_old, z_new, lead); }
-    int end_point(int c, const double* u, P2 at) const { return t.solve_end_point(lead, c, u, at[0], at[1], arc_id); }
+    int end_point(int c, const double* u, P2 at) const {
+      std::vector<int> all = lead;
+      all.push_back(c);
+      std::sort(all.begin(), all.end());
+      return t.solve_end_point(0, all, u, at[0], at[1], arc_id);
+    }
     Vertex end_vertex(int e) const {
       const EndPoint& ep = t.rep_.end_points[e];
       return t.make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0);
@@ -555,7 +506,7 @@ void RedundantTracer<n>::completion() {
     if (rep_.end_points[i].used_as_start) continue;
     rep_.end_points[i].used_as_start = true;
     const EndPoint e = rep_.end_points[i];
-    const std::vector<int> all = end_leading_[e.id];
+    const std::vector<int> all = end_constraints_[e.id];
     for (int drop = 0; drop <= K; ++drop) {
       std::vector<int> lead;
       for (int j = 0; j <= K; ++j)

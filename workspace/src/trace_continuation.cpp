@@ -4,56 +4,6 @@
 
 namespace catena::workspace::tracer6 {
 
-int Tracer::find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const {
-  const std::string k1 = to_string(cons_[c1].lead.kind) + std::to_string(cons_[c1].lead.cable);
-  const std::string k2 = to_string(cons_[c2].lead.kind) + std::to_string(cons_[c2].lead.cable);
-  for (const EndPoint& e : rep_.end_points) {
-    if (e.leading.size() != 2) continue;
-    const std::string e1 = to_string(e.leading[0].kind) + std::to_string(e.leading[0].cable);
-    const std::string e2 = to_string(e.leading[1].kind) + std::to_string(e.leading[1].cable);
-    if (!((e1 == k1 && e2 == k2) || (e1 == k2 && e2 == k1))) continue;
-    if (std::hypot(e.x - x, e.y - y) < 1e-6 && q_distance(e.q, q) < 1e-5) return e.id;
-  }
-  return -1;
-}
-
-int Tracer::solve_end_point(int branch, int c_lead, int c_other, const double* q_guess, double x, double y, int arc) {
-  const BorderSystem<n, 2> sys(model_, {cons_[c_lead].lim, cons_[c_other].lim}, Eigen::Vector3d(0, 0, opt_.z));
-  std::array<double, Q + 2> z;
-  std::copy(q_guess, q_guess + Q, z.begin());
-  z[Q] = x;
-  z[Q + 1] = y;
-  NewtonOptions no;
-  no.damped = true;
-  const NewtonResult nr = newton(sys, z, no);
-  if (!nr.converged || !fx_positive(z.data())) return -1;
-  if (std::hypot(z[Q] - x, z[Q + 1] - y) > 4.0 * opt_.step) return -1;
-  for (int o = 0; o < int(cons_.size()); ++o)
-    if (o != c_lead && o != c_other && violation(o, z.data()) > 1e-9) return -1;
-  const std::vector<double> q(z.begin(), z.begin() + Q);
-  int id = find_end_point(c_lead, c_other, z[Q], z[Q + 1], q);
-  if (id < 0) {
-    EndPoint e;
-    e.id = int(rep_.end_points.size());
-    e.branch = branch;
-    e.x = z[Q];
-    e.y = z[Q + 1];
-    e.q = q;
-    e.leading = {cons_[c_lead].lead, cons_[c_other].lead};
-    if (opt_.certified) {
-      KantorovichOptions ko;
-      ko.scale = unknown_scale(z, q_floor(2));
-      e.certified = kantorovich(sys, z, ko).certified();
-      ++tests_;
-    }
-    rep_.end_points.push_back(e);
-    id = e.id;
-  }
-  auto& arcs = rep_.end_points[id].arcs;
-  if (std::find(arcs.begin(), arcs.end(), arc) == arcs.end()) arcs.push_back(arc);
-  return id;
-}
-
 template <class Fam>
 Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
                     int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
@@ -68,7 +18,7 @@ Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, doub
       return t.first_violated(z_old, z_new, leading);
     }
     int end_point(int c, const double* z, P2 at) const {
-      return t.solve_end_point(branch, *leading.begin(), c, z, at[0], at[1], arc_id);
+      return t.solve_end_point(branch, {*leading.begin(), c}, z, at[0], at[1], arc_id);
     }
     Vertex end_vertex(int e) const {
       const EndPoint& ep = t.rep_.end_points[e];

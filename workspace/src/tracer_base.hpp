@@ -3,7 +3,11 @@
 // (3n unknowns: Fx, Fz, L0 per cable).
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,6 +16,9 @@
 #include "catena/report/report.hpp"
 #include "catena/robots/model.hpp"
 #include "catena/robots/robot.hpp"
+#include "catena/robots/systems.hpp"
+#include "catena/solvers/kantorovich.hpp"
+#include "catena/solvers/newton.hpp"
 #include "catena/workspace/step.hpp"
 #include "catena/workspace/tracer.hpp"
 #include "follow.hpp"
@@ -112,6 +119,61 @@ class TracerBase {
       if (std::find(arcs.begin(), arcs.end(), arc.id) == arcs.end()) arcs.push_back(arc.id);
     }
   }
+  // The end-point (III-B) where an arc meets another constraint near (x, y, q_guess): the border
+  // system with every constraint of `all` at its bound, x and y free (damped Newton, then the
+  // Kantorovich test when certified), kept if it lands within four steps with the cables pulling
+  // and every other constraint satisfied. `all` lists its constraints in the report's order. An
+  // end-point with the same constraints, pose and solution is returned again. -1: none.
+  int solve_end_point(int branch, const std::vector<int>& all, const double* q_guess, double x, double y, int arc) {
+    constexpr int K = n - 5;  // leading constraints of an arc
+    std::array<Limit, K + 1> lim;
+    for (int j = 0; j <= K; ++j) lim[j] = cons_[all[j]].lim;
+    const BorderSystem<n, K + 1> sys(model_, lim, Eigen::Vector3d(0, 0, opt_.z));
+    std::array<double, Q + 2> z;
+    std::copy(q_guess, q_guess + Q, z.begin());
+    z[Q] = x;
+    z[Q + 1] = y;
+    NewtonOptions no;
+    no.damped = true;
+    const NewtonResult nr = newton(sys, z, no);
+    if (!nr.converged || !fx_positive(z.data())) return -1;
+    if (std::hypot(z[Q] - x, z[Q + 1] - y) > 4.0 * opt_.step) return -1;
+    for (int o = 0; o < int(cons_.size()); ++o)
+      if (std::find(all.begin(), all.end(), o) == all.end() && violation(o, z.data()) > 1e-9) return -1;
+    const std::vector<double> q(z.begin(), z.begin() + Q);
+    std::vector<int> key = all;
+    std::sort(key.begin(), key.end());
+    int id = -1;
+    for (const EndPoint& e : rep_.end_points) {
+      const auto known = end_constraints_.find(e.id);
+      if (known != end_constraints_.end() && known->second == key && std::hypot(e.x - z[Q], e.y - z[Q + 1]) < 1e-6 &&
+          q_distance(e.q, q, Q) < 1e-5) {
+        id = e.id;
+        break;
+      }
+    }
+    if (id < 0) {
+      EndPoint e;
+      e.id = int(rep_.end_points.size());
+      e.branch = branch;
+      e.x = z[Q];
+      e.y = z[Q + 1];
+      e.q = q;
+      for (int c : all) e.leading.push_back(cons_[c].lead);
+      if (opt_.certified) {
+        KantorovichOptions ko;
+        ko.scale = unknown_scale(z, q_floor(n, 2));
+        e.certified = kantorovich(sys, z, ko).certified();
+        ++tests_;
+      }
+      end_constraints_[e.id] = key;
+      rep_.end_points.push_back(e);
+      id = e.id;
+    }
+    auto& arcs = rep_.end_points[id].arcs;
+    if (std::find(arcs.begin(), arcs.end(), arc) == arcs.end()) arcs.push_back(arc);
+    return id;
+  }
   // III-B: the arc through each extremal pose, unless one already traced passes through it.
   void continue_from(const std::vector<Extremal>& extremal) {
     for (const Extremal& e : extremal) {
@@ -156,6 +218,7 @@ class TracerBase {
   StepOptions sopt_;
   Report rep_;
   long tests_ = 0;  // Kantorovich tests run
+  std::map<int, std::vector<int>> end_constraints_;  // end-point id -> its constraints (indices, sorted)
 };
 
 }  // namespace catena::workspace::detail

@@ -43,13 +43,9 @@ using detail::residual_of;
 
 inline std::vector<double> q_floor(int extra) { return detail::q_floor(n, extra); }
 
-// Relative distance of two IK solutions, with the floors of q_floor (10 N, 1 m): a force near 0
-// (a nearly slack cable) must not make two close solutions look far apart.
+// The distance of two IK solutions (follow.hpp), over the first Q unknowns.
 inline double q_distance(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0.0;
-  for (int k = 0; k < Q && k < int(a.size()) && k < int(b.size()); ++k)
-    d = std::max(d, std::fabs(a[k] - b[k]) / std::max({std::fabs(a[k]), std::fabs(b[k]), k % 3 == 2 ? 1.0 : 10.0}));
-  return d;
+  return detail::q_distance(a, b, Q);
 }
 
 // An arc (one leading constraint, one free coordinate) or a singular curve as a family of square
@@ -117,8 +113,6 @@ class Tracer : detail::TracerBase<n, Tracer> {
   std::vector<std::array<double, Q>> start_solutions();
   void extremal_search(int branch, const Qv& q0, int axis, double sign, std::vector<Extremal>& out,
                        std::vector<Seed>& seeds);
-  int solve_end_point(int branch, int c_lead, int c_other, const double* q_guess, double x, double y, int arc);
-  int find_end_point(int c1, int c2, double x, double y, const std::vector<double>& q) const;
   template <class Fam>
   Stop follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
                      int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
