@@ -8,7 +8,6 @@ add_library(catena_workspace STATIC
   src/trace_request.cpp
   src/trace_extremal.cpp
   src/trace_continuation.cpp
-  src/trace_completion.cpp
   src/trace_crossings.cpp
   src/trace_singular.cpp
   src/trace_fold_ends.cpp

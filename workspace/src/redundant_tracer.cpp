@@ -63,7 +63,8 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   using Base = detail::TracerBase<n, RedundantTracer<n>>;
   friend Base;
   using Base::cons_, Base::model_, Base::opt_, Base::rep_, Base::sopt_, Base::tests_;
-  using Base::end_constraints_, Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
+  using Base::arc_leading_, Base::arc_limits, Base::completion, Base::end_constraints_, Base::leading_name;
+  using Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
 
  public:
   static constexpr int Q = 3 * n;
@@ -107,17 +108,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   }
   // The fixed unknown of a move: L0 for sagging cables (the paper's), Fx for ideal ones.
   int fixed_offset() const { return opt_.ideal ? 0 : 2; }
-  std::array<Limit, K> arc_limits(const std::vector<int>& lead) const {
-    std::array<Limit, K> l;
-    for (int j = 0; j < K; ++j) l[j] = cons_[lead[j]].lim;
-    return l;
-  }
-  std::string leading_name(const std::vector<int>& lead) const {
-    std::ostringstream s;
-    for (std::size_t j = 0; j < lead.size(); ++j)
-      s << (j ? "," : "") << to_string(cons_[lead[j]].lead.kind)[0] << cons_[lead[j]].lead.cable;
-    return s.str();
-  }
   ArcSys arc_system(const std::vector<int>& lead, int axis, double fixed) const {
     Eigen::Vector3d C(0.0, 0.0, opt_.z);
     C[1 - axis] = fixed;
@@ -134,7 +124,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   void trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
                       const std::string& start, bool both_ways, P2 dir, int from_end_point);
   bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
-  void completion();
   double margin_at(double x, double y) const;
   bool inside_witness(double x, double y) const;
   double lower_tensions(const Eigen::Vector3d& C, std::vector<double>& q) const;
@@ -142,7 +131,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   void split_by_kkt();
   void classify();
 
-  std::map<int, std::vector<int>> arc_leading_;  // arc id -> sorted constraint indices
   std::vector<std::vector<int>> kkt_;             // per arc, local_kkt_sign at each vertex
   // The last certified move of the extremal search (move<a>): where it started, its fixed
   // cables (subset) and active constraints, the point and tangent there; and the step its test
@@ -500,72 +488,6 @@ void RedundantTracer<n>::trace_arc_from(int branch, const std::vector<int>& lead
   rep_.arcs.push_back(std::move(arc));
 }
 
-template <int n>
-void RedundantTracer<n>::completion() {
-  for (std::size_t i = 0; i < rep_.end_points.size() && int(rep_.arcs.size()) < opt_.max_arcs; ++i) {
-    if (rep_.end_points[i].used_as_start) continue;
-    rep_.end_points[i].used_as_start = true;
-    const EndPoint e = rep_.end_points[i];
-    const std::vector<int> all = end_constraints_[e.id];
-    for (int drop = 0; drop <= K; ++drop) {
-      std::vector<int> lead;
-      for (int j = 0; j <= K; ++j)
-        if (j != drop) lead.push_back(all[j]);
-      const int co = all[drop];
-      bool have = false;
-      for (int a : rep_.end_points[i].arcs)
-        if (arc_leading_.at(a) == lead) have = true;
-      if (have) continue;
-      // Leave along the arc of `lead` on the side where the dropped constraint is satisfied; the
-      // free coordinate is the one whose system is better conditioned (smaller |dz/dp|).
-      int axis = 0;
-      Eigen::Matrix<double, Q + 1, 1> dz;
-      Z z;
-      std::copy(e.q.begin(), e.q.end(), z.begin());
-      for (int ax : {0, 1}) {
-        Z zz = z;
-        zz[Q] = ax == 0 ? e.x : e.y;
-        const double fixed = ax == 0 ? e.y : e.x;
-        auto make = [&](double pp) { return arc_system(lead, ax, pp); };
-        const auto d = parameter_derivative(make, fixed, zz);
-        if (d.allFinite() && (ax == 0 || !dz.allFinite() || std::fabs(d(Q)) < std::fabs(dz(Q)))) {
-          if (ax == 1 && dz.allFinite() && std::fabs(dz(Q)) <= 1.0) break;
-          axis = ax;
-          dz = d;
-        }
-        if (ax == 0) dz = d;
-      }
-      if (!dz.allFinite()) {
-        rep_.notes.push_back("end-point " + std::to_string(e.id) + ": the arc (" + leading_name(lead) + ") is singular there");
-        continue;
-      }
-      z[Q] = axis == 0 ? e.x : e.y;
-      const double fixed = axis == 0 ? e.y : e.x;
-      Z zp = z, zm = z;
-      const double h = 1e-4;
-      for (int k = 0; k <= Q; ++k) {
-        zp[k] += h * dz(k);
-        zm[k] -= h * dz(k);
-      }
-      const double slope = violation(co, zp.data()) - violation(co, zm.data());
-      const double s = slope < 0 ? 1.0 : -1.0;  // along increasing fixed coordinate when s > 0
-      P2 dir;
-      dir[axis] = s * dz(Q);
-      dir[1 - axis] = s;
-      const double dn = std::hypot(dir[0], dir[1]);
-      dir = {dir[0] / dn, dir[1] / dn};
-      say("completion", "end-point " + std::to_string(e.id) + " starts the arc (" + leading_name(lead) + ")");
-      trace_arc_from(0, lead, z, axis, fixed, "end-point " + std::to_string(e.id), false, dir, e.id);
-      if (int(rep_.arcs.size()) >= opt_.max_arcs) {
-        rep_.notes.push_back("completion stopped at max_arcs = " + std::to_string(opt_.max_arcs));
-        break;
-      }
-    }
-  }
-}
-
-// The tension margin at a pose: sagging cables, min over the IK variety of the largest tension at
-// B (Ipopt min-max, robots/ik.hpp); ideal cables, the linear program of the ideal tensions.
 template <int n>
 double RedundantTracer<n>::margin_at(double x, double y) const {
   const Eigen::Vector3d C(x, y, opt_.z);

@@ -40,13 +40,12 @@ Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, doub
 }
 
 bool Tracer::on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const {
-  const int c = lead[0];
   // Compare q with the chord's interpolation at the nearest point, in units of the floors
   // (10 N, 1 m): a relative distance blows up where a force passes near 0 (cable 6 near the S4/S5
   // end-point), which made --float trace S5 twice. The sheets of the IK differ by metres of L0.
   const std::vector<double> fl = q_floor(0);
   for (const Arc& a : rep_.arcs) {
-    if (a.branch != branch || arc_constraint_.at(a.id) != c) continue;
+    if (a.branch != branch || arc_leading_.at(a.id) != lead) continue;
     for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
       const Vertex& u = a.vertices[k];
       const Vertex& w = a.vertices[k + 1];
@@ -75,7 +74,7 @@ void Tracer::trace_arc_from(int branch, const std::vector<int>& lead, const std:
   arc.kind = cons_[c].lead.kind;
   arc.leading = {cons_[c].lead};
   arc.start = start;
-  arc_constraint_[arc.id] = c;
+  arc_leading_[arc.id] = lead;
   P2 p0;
   p0[axis] = z0[Q];
   p0[1 - axis] = fixed;

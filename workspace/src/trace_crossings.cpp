@@ -101,7 +101,7 @@ void Tracer::crossings(std::vector<Seed>& seeds) {
           qa[k] = A.vertices[h.i].q[k] + h.t * (A.vertices[h.i + 1].q[k] - A.vertices[h.i].q[k]);
           qb[k] = B.vertices[h.j].q[k] + h.u * (B.vertices[h.j + 1].q[k] - B.vertices[h.j].q[k]);
         }
-        const int ca = arc_constraint_.at(A.id), cb = arc_constraint_.at(B.id);
+        const int ca = arc_constraint(A.id), cb = arc_constraint(B.id);
         if (q_distance(qa, qb) < 1e-3) {
           rep_.notes.push_back("arcs " + std::to_string(A.id) + " and " + std::to_string(B.id) +
                                " cross with the same IK solution: an end-point the continuation missed");

@@ -22,7 +22,7 @@ void Tracer::regions() {
   for (const Arc& a : rep_.arcs) {
     Polyline p;
     std::vector<std::vector<double>> qs;
-    const int c = arc_constraint_.at(a.id);
+    const int c = arc_constraint(a.id);
     for (std::size_t k = 0; k < a.vertices.size(); ++k) {
       const Vertex& v = a.vertices[k];
       p.push_back({v.x, v.y});
@@ -73,7 +73,7 @@ void Tracer::regions() {
     std::size_t best_k = 0;
     double best_d = 0.01;
     for (int ci = 0; ci < int(in.curves.size()); ++ci) {
-      if (arc_constraint_.at(in.curve_arc[ci]) != fe.constraint) continue;
+      if (arc_constraint(in.curve_arc[ci]) != fe.constraint) continue;
       const Polyline& pl = in.curves[ci];
       for (std::size_t k = 0; k + 1 < pl.size(); ++k) {
         const double d = distance_to_segment({fe.x, fe.y}, pl[k], pl[k + 1]);

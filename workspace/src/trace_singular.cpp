@@ -91,7 +91,7 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     arc.kind = ConstraintKind::singular;
     arc.leading = {{ConstraintKind::singular, 0}};
     arc.start = "singular " + std::to_string(sp.id);
-    arc_constraint_[arc.id] = -1;
+    arc_leading_[arc.id] = {};
     const Vertex v0 = make_vertex(at[0], at[1], z.data(), 2 * Q, false, residual_of(sys, z));
     // Initial direction: the curve's tangent, either way.
     auto make = [&](double pp) { return fam.make(s.axis, pp, z); };

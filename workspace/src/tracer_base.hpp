@@ -174,6 +174,86 @@ class TracerBase {
     if (std::find(arcs.begin(), arcs.end(), arc) == arcs.end()) arcs.push_back(arc);
     return id;
   }
+  // III-C, completion: every end-point not yet used starts the arcs of its other constraint sets
+  // (all but one of its constraints), each on the side where the one left out is satisfied.
+  void completion() {
+    constexpr int K = n - 5;
+    for (std::size_t i = 0; i < rep_.end_points.size() && int(rep_.arcs.size()) < opt_.max_arcs; ++i) {
+      if (rep_.end_points[i].used_as_start) continue;
+      rep_.end_points[i].used_as_start = true;
+      const EndPoint e = rep_.end_points[i];
+      const std::vector<int> all = end_constraints_[e.id];
+      for (int drop = 0; drop <= K; ++drop) {
+        std::vector<int> lead;
+        for (int j = 0; j <= K; ++j)
+          if (j != drop) lead.push_back(all[j]);
+        const int co = all[drop];
+        bool have = false;
+        for (int a : rep_.end_points[i].arcs)
+          if (arc_leading_.at(a) == lead) have = true;
+        if (have) continue;
+        // The free coordinate: x for 6 cables (the paper's); for more, the one whose system is
+        // better conditioned (smaller |dz/dp|).
+        int axis = 0;
+        Eigen::Matrix<double, Q + 1, 1> dz;
+        std::array<double, Q + 1> z;
+        std::copy(e.q.begin(), e.q.end(), z.begin());
+        for (int ax : {0, 1}) {
+          if (ax == 1 && n == 6) break;
+          std::array<double, Q + 1> zz = z;
+          zz[Q] = ax == 0 ? e.x : e.y;
+          const ArcFamily<n, K> fam{&model_, arc_limits(lead), opt_.z};
+          auto make = [&](double pp) { return fam.make(ax, pp, zz); };
+          const auto d = parameter_derivative(make, ax == 0 ? e.y : e.x, zz);
+          if (d.allFinite() && (ax == 0 || !dz.allFinite() || std::fabs(d(Q)) < std::fabs(dz(Q)))) {
+            if (ax == 1 && dz.allFinite() && std::fabs(dz(Q)) <= 1.0) break;
+            axis = ax;
+            dz = d;
+          }
+          if (ax == 0) dz = d;
+        }
+        if (!dz.allFinite()) {
+          rep_.notes.push_back("end-point " + std::to_string(e.id) + ": the arc (" + leading_name(lead) +
+                               ") is singular there");
+          continue;
+        }
+        z[Q] = axis == 0 ? e.x : e.y;
+        const double fixed = axis == 0 ? e.y : e.x;
+        std::array<double, Q + 1> zp = z, zm = z;
+        const double h = 1e-4;
+        for (int k = 0; k <= Q; ++k) {
+          zp[k] += h * dz(k);
+          zm[k] -= h * dz(k);
+        }
+        const double slope = violation(co, zp.data()) - violation(co, zm.data());
+        const double s = slope < 0 ? 1.0 : -1.0;  // along increasing fixed coordinate when s > 0
+        P2 dir;
+        dir[axis] = s * dz(Q);
+        dir[1 - axis] = s;
+        const double dn = std::hypot(dir[0], dir[1]);
+        dir = {dir[0] / dn, dir[1] / dn};
+        say("completion", "end-point " + std::to_string(e.id) + " starts the arc (" + leading_name(lead) + ")");
+        self().trace_arc_from(e.branch, lead, z, axis, fixed, "end-point " + std::to_string(e.id), false, dir, e.id);
+        if (int(rep_.arcs.size()) >= opt_.max_arcs) {
+          rep_.notes.push_back("completion stopped at max_arcs = " + std::to_string(opt_.max_arcs));
+          break;
+        }
+      }
+    }
+  }
+  // The limits of the constraints `lead`, in that order.
+  std::array<Limit, n - 5> arc_limits(const std::vector<int>& lead) const {
+    std::array<Limit, n - 5> l;
+    for (int j = 0; j < n - 5; ++j) l[j] = cons_[lead[j]].lim;
+    return l;
+  }
+  // The constraints `lead` as the progress messages name them: t3,l5 (tension of cable 3, ...).
+  std::string leading_name(const std::vector<int>& lead) const {
+    std::string s;
+    for (std::size_t j = 0; j < lead.size(); ++j)
+      s += (j ? "," : "") + std::string(1, to_string(cons_[lead[j]].lead.kind)[0]) + std::to_string(cons_[lead[j]].lead.cable);
+    return s;
+  }
   // III-B: the arc through each extremal pose, unless one already traced passes through it.
   void continue_from(const std::vector<Extremal>& extremal) {
     for (const Extremal& e : extremal) {
@@ -219,6 +299,7 @@ class TracerBase {
   Report rep_;
   long tests_ = 0;  // Kantorovich tests run
   std::map<int, std::vector<int>> end_constraints_;  // end-point id -> its constraints (indices, sorted)
+  std::map<int, std::vector<int>> arc_leading_;      // arc id -> its leading constraints (sorted; none: singular)
 };
 
 }  // namespace catena::workspace::detail

@@ -120,7 +120,11 @@ class Tracer : detail::TracerBase<n, Tracer> {
   void trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z, int axis,
                       double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point);
   bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
-  void completion();
+  // The leading constraint of an arc (-1: a singular curve).
+  int arc_constraint(int arc) const {
+    const std::vector<int>& l = arc_leading_.at(arc);
+    return l.empty() ? -1 : l[0];
+  }
   void crossings(std::vector<Seed>& seeds);
   void probe(Crossing& cr, int side, const Qv& q0, std::vector<Seed>& seeds);
   void singular_curves(std::vector<Seed>& seeds);
@@ -130,7 +134,6 @@ class Tracer : detail::TracerBase<n, Tracer> {
   void record_fold_ends();
   void regions();
 
-  std::map<int, int> arc_constraint_;  // arc id -> constraint index (-1: singular)
   std::vector<Seed> seeds_;
   // The ends of singular curves solved on FoldEndSystem: the arc of `constraint` touches the fold there.
   struct FoldEnd {
