@@ -275,7 +275,7 @@ TEST(CrossingsN8, EveryPolylineIntersectionAccountedFor) {
 }
 
 // verify/ re-proves each certified crossing from the robot file (Krawczyk on its own
-// CrossingSystemN<8>, side conditions, the two solutions apart), and refuses one moved by 0.1 mm.
+// CrossingSystem<8>, side conditions, the two solutions apart), and refuses one moved by 0.1 mm.
 TEST(CrossingsN8, VerifyProvesThemAndRefusesAMovedOne) {
   const Listed& l = listed();
   ASSERT_FALSE(l.rep.crossings.empty());

@@ -231,7 +231,7 @@ RowScaled<S> balance_rows(const S& sys, const std::array<double, S::N>& z, const
   }
 }
 
-// The Kantorovich test of an arc (certified_step: kantorovich(balance_rows(BorderSystem<n, n - 5>))
+// The Kantorovich test of an arc (balanced_step: kantorovich(balance_rows(BorderSystem<n, n - 5>))
 // runs on ScaledSystem<RowScaled<...>> and encloses f and J at the point with Dual<Interval, N>
 // over all N = 3n + 1 unknowns, although cable i's terms depend on 4 of them (Fx_i, Fz_i, L0_i
 // and the free coordinate) and a limit on 3: a fifth of that test's time on COGIRO. This overload,

@@ -123,7 +123,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
                      std::vector<Vertex>& out, int& end_point);
   void trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
                       const std::string& start, bool both_ways, P2 dir, int from_end_point);
-  bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
   double margin_at(double x, double y) const;
   bool inside_witness(double x, double y) const;
   double lower_tensions(const Eigen::Vector3d& C, std::vector<double>& q) const;
@@ -446,22 +445,6 @@ Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, dou
   const detail::ArcFamily<n, K> fam{&model_, arc_limits(lead), opt_.z};
   return detail::follow_curve(fam, z, axis, p, dir, opt_, detail::StepRule::balanced, sopt_, host, out, end_point,
                               tests_);
-}
-
-template <int n>
-bool RedundantTracer<n>::on_traced_arc(int branch, const std::vector<int>& lead, double x, double y,
-                                       const Qv& q) const {
-  const std::vector<double> qv(q.begin(), q.end());
-  for (const Arc& a : rep_.arcs) {
-    if (a.branch != branch || arc_leading_.at(a.id) != lead) continue;
-    for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
-      const Vertex& u = a.vertices[k];
-      const Vertex& w = a.vertices[k + 1];
-      if (distance_to_segment({x, y}, {u.x, u.y}, {w.x, w.y}) < 0.5 * opt_.step + 1e-6 && q_distance(u.q, qv, Q) < 0.1)
-        return true;
-    }
-  }
-  return false;
 }
 
 template <int n>

@@ -39,31 +39,6 @@ Stop Tracer::follow(const Fam& fam, std::array<double, Fam::N> z, int axis, doub
                               tests_);
 }
 
-bool Tracer::on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const {
-  // Compare q with the chord's interpolation at the nearest point, in units of the floors
-  // (10 N, 1 m): a relative distance blows up where a force passes near 0 (cable 6 near the S4/S5
-  // end-point), which made --float trace S5 twice. The sheets of the IK differ by metres of L0.
-  const std::vector<double> fl = q_floor(0);
-  for (const Arc& a : rep_.arcs) {
-    if (a.branch != branch || arc_leading_.at(a.id) != lead) continue;
-    for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
-      const Vertex& u = a.vertices[k];
-      const Vertex& w = a.vertices[k + 1];
-      const P2 pu{u.x, u.y}, pw{w.x, w.y};
-      if (!(distance_to_segment({x, y}, pu, pw) < 0.5 * opt_.step + 1e-6)) continue;
-      const double dx = pw[0] - pu[0], dy = pw[1] - pu[1], l2 = dx * dx + dy * dy;
-      const double t = l2 > 0.0 ? std::clamp(((x - pu[0]) * dx + (y - pu[1]) * dy) / l2, 0.0, 1.0) : 0.0;
-      double d = 0.0;
-      for (int i = 0; i < Q; ++i) {
-        const double qi = u.q[i] + t * (w.q[i] - u.q[i]);
-        d = std::max(d, std::fabs(qi - q[i]) / std::max({std::fabs(qi), std::fabs(q[i]), fl[i]}));
-      }
-      if (d < 0.1) return true;
-    }
-  }
-  return false;
-}
-
 void Tracer::trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z0, int axis,
                             double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point) {
   const int c = lead[0];

@@ -26,7 +26,7 @@
 
 namespace catena::workspace::detail {
 
-// Derived: the tracer (CRTP), whose on_traced_arc and trace_arc_from the stages call.
+// Derived: the tracer (CRTP), whose trace_arc_from the stages call.
 template <int n, class Derived>
 class TracerBase {
  public:
@@ -254,6 +254,33 @@ class TracerBase {
       s += (j ? "," : "") + std::string(1, to_string(cons_[lead[j]].lead.kind)[0]) + std::to_string(cons_[lead[j]].lead.cable);
     return s;
   }
+  // Whether (x, y) with solution q lies on an arc of `lead` already traced on the branch: within
+  // half a step of a chord, q within 0.1 of the chord's interpolation at the nearest point, in
+  // units of the floors (10 N, 1 m). A relative distance would blow up where a force passes near 0
+  // (cable 6 near the S4/S5 end-point, which made --float trace S5 twice); the sheets of the IK
+  // differ by metres of L0.
+  bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y,
+                     const std::array<double, Q>& q) const {
+    const std::vector<double> fl = q_floor(n, 0);
+    for (const Arc& a : rep_.arcs) {
+      if (a.branch != branch || arc_leading_.at(a.id) != lead) continue;
+      for (std::size_t k = 0; k + 1 < a.vertices.size(); ++k) {
+        const Vertex& u = a.vertices[k];
+        const Vertex& w = a.vertices[k + 1];
+        const P2 pu{u.x, u.y}, pw{w.x, w.y};
+        if (!(distance_to_segment({x, y}, pu, pw) < 0.5 * opt_.step + 1e-6)) continue;
+        const double dx = pw[0] - pu[0], dy = pw[1] - pu[1], l2 = dx * dx + dy * dy;
+        const double t = l2 > 0.0 ? std::clamp(((x - pu[0]) * dx + (y - pu[1]) * dy) / l2, 0.0, 1.0) : 0.0;
+        double d = 0.0;
+        for (int i = 0; i < Q; ++i) {
+          const double qi = u.q[i] + t * (w.q[i] - u.q[i]);
+          d = std::max(d, std::fabs(qi - q[i]) / std::max({std::fabs(qi), std::fabs(q[i]), fl[i]}));
+        }
+        if (d < 0.1) return true;
+      }
+    }
+    return false;
+  }
   // III-B: the arc through each extremal pose, unless one already traced passes through it.
   void continue_from(const std::vector<Extremal>& extremal) {
     for (const Extremal& e : extremal) {
@@ -262,7 +289,7 @@ class TracerBase {
       P2 at;
       at[e.axis] = e.z[Q];
       at[1 - e.axis] = e.fixed;
-      if (self().on_traced_arc(e.branch, e.leading, at[0], at[1], q)) {
+      if (on_traced_arc(e.branch, e.leading, at[0], at[1], q)) {
         say("continuation", "extremal pose " + e.dir + " lies on an arc already traced");
         continue;
       }

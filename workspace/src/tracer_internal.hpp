@@ -119,7 +119,6 @@ class Tracer : detail::TracerBase<n, Tracer> {
                      std::vector<Seed>* seeds);
   void trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z, int axis,
                       double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point);
-  bool on_traced_arc(int branch, const std::vector<int>& lead, double x, double y, const Qv& q) const;
   // The leading constraint of an arc (-1: a singular curve).
   int arc_constraint(int arc) const {
     const std::vector<int>& l = arc_leading_.at(arc);
