@@ -1,6 +1,7 @@
-// Private: what the border tracer holds and asks for every number of cables n: the model and the
-// constraints of the slice, the report being built, and the tests on an IK solution q of a pose
-// (3n unknowns: Fx, Fz, L0 per cable).
+// Private: the part of the border tracer that does not depend on the number of cables n: the
+// model and the constraints of the slice, the report being built, the tests on an IK solution q
+// of a pose (3n unknowns: Fx, Fz, L0 per cable), and the stages written once for every n: the arcs
+// through the extremal poses (III-B), end-points, completion (III-C), the report's counts.
 #pragma once
 
 #include <Eigen/Core>
