@@ -9,6 +9,7 @@ add_library(catena_robots STATIC
   src/ik_enumeration.cpp
   src/force_bound.cpp
   src/request.cpp
+  src/model_instances.cpp
 )
 add_library(catena::robots ALIAS catena_robots)
 target_include_directories(catena_robots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -175,3 +175,6 @@ class CdprModel {
 };
 
 }  // namespace catena
+
+// Compiled once for the common scalars (the instantiation catalogue).
+#include "catena/robots/model.txx"
