@@ -43,6 +43,17 @@ inline double q_distance(const std::vector<double>& a, const std::vector<double>
   return q_distance(a.data(), b.data(), std::min({Q, int(a.size()), int(b.size())}));
 }
 
+// A vertex at (x, y) whose solution is the first nu unknowns of u.
+inline Vertex make_vertex(double x, double y, const double* u, int nu, bool certified, double residual) {
+  Vertex v;
+  v.x = x;
+  v.y = y;
+  v.q.assign(u, u + nu);
+  v.certified = certified;
+  v.residual = residual;
+  return v;
+}
+
 // An arc of K leading constraints (BorderSystem<n, K>: one free coordinate).
 template <int n, int K>
 struct ArcFamily {
@@ -79,7 +90,7 @@ double residual_of(const S& sys, const std::array<double, N>& z) {
 //   end_point(c, z, pose): the end-point where constraint c joins the arc near z (its id), or -1;
 //   end_vertex(id): that end-point as a vertex;
 //   lost(pose, z, axis): no step could be taken from z, moving along axis;
-//   admissible(z): the cables pull (Fx > 0, ...);
+//   admissible(z): the cables pull (Fx > 0 and L0 > 0);
 //   same_solution(z, z_first): closure, back on the first vertex's IK solution.
 // Returns why it stopped; the vertices after the first go to `out`, the end-point reached to
 // `end_point` (-1: none), the Kantorovich tests run are added to `tests`.
@@ -98,13 +109,7 @@ Stop follow_curve(const Fam& fam, std::array<double, Fam::N> z, int axis, double
     return pt;
   };
   auto vertex = [](const P2& at, const std::array<double, N>& u, bool certified, double residual) {
-    Vertex v;
-    v.x = at[0];
-    v.y = at[1];
-    v.q.assign(u.begin(), u.begin() + (N - 1));
-    v.certified = certified;
-    v.residual = residual;
-    return v;
+    return make_vertex(at[0], at[1], u.data(), N - 1, certified, residual);
   };
   const std::array<double, N> z_first = z;
   Polyline path{pose(z, axis, p)};

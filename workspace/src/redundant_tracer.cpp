@@ -64,7 +64,7 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   friend Base;
   using Base::cons_, Base::model_, Base::opt_, Base::rep_, Base::sopt_, Base::tests_;
   using Base::arc_leading_, Base::arc_limits, Base::completion, Base::end_constraints_, Base::leading_name;
-  using Base::fx_positive, Base::first_violated, Base::make_vertex, Base::say, Base::violation;
+  using Base::cables_pull, Base::first_violated, Base::say, Base::violation;
 
  public:
   static constexpr int Q = 3 * n;
@@ -89,7 +89,7 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   };
 
   bool inside_except(const double* q, const std::vector<int>& skip, double tol = 1e-9) const {
-    if (!fx_positive(q)) return false;
+    if (!cables_pull(q)) return false;
     for (int c = 0; c < int(cons_.size()); ++c)
       if (std::find(skip.begin(), skip.end(), c) == skip.end() && violation(c, q) > tol) return false;
     return true;
@@ -119,8 +119,6 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   int move(double& p, Qv& q, std::vector<int>& active, int axis, double sign, double fixed, double eps0,
            bool& certified, Z& border);
   void extremal_search(const Qv& q0, int axis, double sign, std::vector<Extremal>& out);
-  Stop follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
-                     std::vector<Vertex>& out, int& end_point);
   void trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
                       const std::string& start, bool both_ways, P2 dir, int from_end_point);
   double margin_at(double x, double y) const;
@@ -144,6 +142,7 @@ class RedundantTracer : detail::TracerBase<n, RedundantTracer<n>> {
   double next_eps_ = 0.0;
 };
 
+using detail::make_vertex;
 using detail::q_distance;
 
 template <int n>
@@ -239,7 +238,7 @@ int RedundantTracer<n>::move(double& p, Qv& q, std::vector<int>& active, int axi
       }
       if (dist > 0.5 * mv + 1e-3) continue;  // a jump to another solution
       const Qv qn = b.expand(xn);
-      if (!fx_positive(qn.data())) continue;
+      if (!cables_pull(qn.data())) continue;
       Candidate c;
       c.subset = s;
       c.eps = sign * eps;
@@ -414,40 +413,6 @@ void RedundantTracer<n>::extremal_search(const Qv& q0, int axis, double sign, st
 }
 
 template <int n>
-Stop RedundantTracer<n>::follow(const std::vector<int>& lead, Z z, int axis, double p, P2 dir, int arc_id,
-                                std::vector<Vertex>& out, int& end_point) {
-  // What follow_curve asks of the tracer (follow.hpp).
-  struct Host {
-    RedundantTracer& t;
-    const std::vector<int>& lead;
-    int arc_id;
-    auto first_violated(const double* z_old, const double* z_new) const { return t.first_violated(z_old, z_new, lead); }
-    int end_point(int c, const double* u, P2 at) const {
-      std::vector<int> all = lead;
-      all.push_back(c);
-      std::sort(all.begin(), all.end());
-      return t.solve_end_point(0, all, u, at[0], at[1], arc_id);
-    }
-    Vertex end_vertex(int e) const {
-      const EndPoint& ep = t.rep_.end_points[e];
-      return t.make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0);
-    }
-    void lost(P2 at, const Z& u, int) const {
-      t.rep_.singular_points.push_back({int(t.rep_.singular_points.size()), 0, at[0], at[1],
-                                        std::vector<double>(u.begin(), u.begin() + Q), "arc " + std::to_string(arc_id),
-                                        false});
-    }
-    bool admissible(const double* u) const { return t.fx_positive(u); }
-    bool same_solution(const double* a, const double* b) const {
-      return q_distance(std::vector<double>(a, a + Q), std::vector<double>(b, b + Q), Q) < 0.05;
-    }
-  } host{*this, lead, arc_id};
-  const detail::ArcFamily<n, K> fam{&model_, arc_limits(lead), opt_.z};
-  return detail::follow_curve(fam, z, axis, p, dir, opt_, detail::StepRule::balanced, sopt_, host, out, end_point,
-                              tests_);
-}
-
-template <int n>
 void RedundantTracer<n>::trace_arc_from(int branch, const std::vector<int>& lead, const Z& z0, int axis, double fixed,
                                         const std::string& start, bool both_ways, P2 dir, int from_end_point) {
   Arc arc;
@@ -463,7 +428,15 @@ void RedundantTracer<n>::trace_arc_from(int branch, const std::vector<int>& lead
   const Vertex v0 =
       make_vertex(p0[0], p0[1], z0.data(), Q, false, detail::residual_of(arc_system(lead, axis, fixed), z0));
   this->follow_both_ways(arc, v0, both_ways, from_end_point, [&](double sign, std::vector<Vertex>& out, int& end) {
-    return follow(lead, z0, axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, out, end);
+    // Where no step could be taken: a singular point of the report.
+    auto singular = [&](P2 at, const Z& u, int) {
+      rep_.singular_points.push_back({int(rep_.singular_points.size()), branch, at[0], at[1],
+                                      std::vector<double>(u.begin(), u.begin() + Q), "arc " + std::to_string(arc.id),
+                                      false});
+    };
+    const detail::ArcFamily<n, K> fam{&model_, arc_limits(lead), opt_.z};
+    return this->follow(fam, z0, axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, branch, lead,
+                        detail::StepRule::balanced, out, end, singular);
   });
   say("continuation", "arc " + std::to_string(arc.id) + " (" + leading_name(lead) + "): " +
                           std::to_string(arc.vertices.size()) + " vertices, stops " + to_string(arc.stop_forward) + " / " +
@@ -555,7 +528,7 @@ double RedundantTracer<n>::lower_tensions(const Eigen::Vector3d& C, std::vector<
   for (int c = 0; c < int(cons_.size()); ++c)
     if (cons_[c].lead.kind == ConstraintKind::tension) tension.push_back(c);
   auto largest = [&](const std::vector<double>& qq) -> double {
-    if (!fx_positive(qq.data())) return INFINITY;
+    if (!cables_pull(qq.data())) return INFINITY;
     double v = -INFINITY;
     for (int c : tension) v = std::max(v, violation(c, qq.data()));
     return v;

@@ -88,7 +88,7 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
       NewtonOptions no;
       no.damped = true;
       const NewtonResult nr = newton(arc, z, no);
-      bool ok = nr.converged && fx_positive(z.data());
+      bool ok = nr.converged && cables_pull(z.data());
       for (int o = 0; ok && o < int(cons_.size()); ++o)
         if (o != c && violation(o, z.data()) > 1e-9) ok = false;
       if (ok) {
@@ -104,7 +104,7 @@ void Tracer::extremal_search(int branch, const Qv& q0, int axis, double sign, st
       }
       return;
     }
-    if (!fx_positive(st.z.data())) return;
+    if (!cables_pull(st.z.data())) return;
     q = st.z;
     p += st.eps;
     eps = next_step(st.eps, st.tests, opt_.step);

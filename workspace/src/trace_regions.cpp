@@ -89,7 +89,7 @@ void Tracer::regions() {
     in.q[best_c].insert(in.q[best_c].begin() + best_k + 1, std::vector<double>(fe.q.begin(), fe.q.begin() + Q));
   }
   in.feasible = [this](double, double, const std::vector<double>& qv) {
-    if (!fx_positive(qv.data())) return false;
+    if (!cables_pull(qv.data())) return false;
     for (int c = 0; c < int(cons_.size()); ++c)
       if (violation(c, qv.data()) > 0.0) return false;
     return true;

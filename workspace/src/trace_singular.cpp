@@ -19,7 +19,7 @@ void Tracer::refine_towards_fold(Seed& s) const {
       C[s.axis] = p + s.sign * h;
       C[1 - s.axis] = fixed;
       Qv qn = q;
-      if (!newton(BorderSystem<n, 0>(model_, {}, C), qn).converged || !fx_positive(qn.data())) break;
+      if (!newton(BorderSystem<n, 0>(model_, {}, C), qn).converged || !cables_pull(qn.data())) break;
       if (q_distance(std::vector<double>(qn.begin(), qn.end()), std::vector<double>(q.begin(), q.end())) > 0.05) break;
       q = qn;
       p += s.sign * h;
@@ -63,7 +63,7 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     sp.source = s.source;
     P2 at{s.x, s.y};
     at[s.axis] = z[2 * Q];
-    const bool landed = nr.converged && std::hypot(at[0] - s.x, at[1] - s.y) < 0.5 && fx_positive(z.data());
+    const bool landed = nr.converged && std::hypot(at[0] - s.x, at[1] - s.y) < 0.5 && cables_pull(z.data());
     if (!landed) {
       rep_.singular_points.push_back(sp);
       rep_.notes.push_back("singular point " + std::to_string(sp.id) + " (" + s.source +
@@ -102,7 +102,8 @@ void Tracer::singular_curves(std::vector<Seed>& seeds) {
     const double dn = std::hypot(dir[0], dir[1]);
     dir = {dir[0] / dn, dir[1] / dn};
     follow_both_ways(arc, v0, true, -1, [&](double sign, std::vector<Vertex>& out, int& end) {
-      return follow(fam, z, s.axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, s.branch, {}, out, end, nullptr);
+      return follow(fam, z, s.axis, fixed, {sign * dir[0], sign * dir[1]}, arc.id, s.branch, {},
+                    detail::StepRule::doubling, out, end, [](P2, const std::array<double, SingularFamily::N>&, int) {});
     });
     say("singular", "curve " + std::to_string(arc.id) + " from " + s.source + ": " + std::to_string(arc.vertices.size()) +
                         " vertices, stops " + to_string(arc.stop_forward) + " / " + to_string(arc.stop_backward));

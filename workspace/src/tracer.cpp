@@ -11,7 +11,7 @@ Report Tracer::run() {
   const std::vector<Qv> sols = start_solutions();
   std::vector<int> branches;
   for (int k = 0; k < int(sols.size()); ++k) {
-    bool inside = fx_positive(sols[k].data());
+    bool inside = cables_pull(sols[k].data());
     for (int c = 0; c < int(cons_.size()); ++c)
       if (violation(c, sols[k].data()) > 0.0) inside = false;
     if (inside) branches.push_back(k);

@@ -58,7 +58,7 @@ class TracerBase {
   // Constraint c's violation at q: > 0 beyond its bound.
   double violation(int c, const double* q) const { return cons_[c].sign * model_.limit_residual(cons_[c].lim, q); }
   // Every cable pulls (Fx > 0) with a positive unstrained length.
-  bool fx_positive(const double* q) const {
+  bool cables_pull(const double* q) const {
     for (int i = 0; i < n; ++i)
       if (!(q[3 * i] > 0.0 && q[3 * i + 2] > 0.0)) return false;
     return true;
@@ -79,15 +79,37 @@ class TracerBase {
     }
     return best;
   }
-  // A vertex at (x, y) whose solution is the first nu unknowns of u.
-  static Vertex make_vertex(double x, double y, const double* u, int nu, bool certified, double residual) {
-    Vertex v;
-    v.x = x;
-    v.y = y;
-    v.q.assign(u, u + nu);
-    v.certified = certified;
-    v.residual = residual;
-    return v;
+  // A curve of family Fam (ArcFamily, or the 6-cable singular curves) from z, for arc arc_id on
+  // `branch` with the leading constraints `lead` (follow_curve, follow.hpp). lost(at, z, axis)
+  // hears where no step could be taken.
+  template <class Fam, class Lost>
+  Stop follow(const Fam& fam, const std::array<double, Fam::N>& z, int axis, double p, P2 dir, int arc_id, int branch,
+              const std::vector<int>& lead, StepRule rule, std::vector<Vertex>& out, int& end_point, Lost&& lost) {
+    struct Host {
+      TracerBase& t;
+      int branch, arc_id;
+      const std::vector<int>& lead;
+      Lost& lost_at;
+      auto first_violated(const double* z_old, const double* z_new) const {
+        return t.first_violated(z_old, z_new, lead);
+      }
+      // The end-point's constraints in the report's order: 6 cables, the arc's, then the one met;
+      // more, sorted.
+      int end_point(int c, const double* u, P2 at) const {
+        std::vector<int> all = lead;
+        all.push_back(c);
+        if (n > 6) std::sort(all.begin(), all.end());
+        return t.solve_end_point(branch, all, u, at[0], at[1], arc_id);
+      }
+      Vertex end_vertex(int e) const {
+        const EndPoint& ep = t.rep_.end_points[e];
+        return make_vertex(ep.x, ep.y, ep.q.data(), Q, false, 0.0);
+      }
+      void lost(P2 at, const std::array<double, Fam::N>& u, int ax) const { lost_at(at, u, ax); }
+      bool admissible(const double* u) const { return t.cables_pull(u); }
+      bool same_solution(const double* a, const double* b) const { return q_distance(a, b, Q) < 0.05; }
+    } host{*this, branch, arc_id, lead, lost};
+    return follow_curve(fam, z, axis, p, dir, opt_, rule, sopt_, host, out, end_point, tests_);
   }
 
   // A curve of the border from its vertex v0: followed one way (go(+1, out, end_point), along its
@@ -137,7 +159,7 @@ class TracerBase {
     NewtonOptions no;
     no.damped = true;
     const NewtonResult nr = newton(sys, z, no);
-    if (!nr.converged || !fx_positive(z.data())) return -1;
+    if (!nr.converged || !cables_pull(z.data())) return -1;
     if (std::hypot(z[Q] - x, z[Q + 1] - y) > 4.0 * opt_.step) return -1;
     for (int o = 0; o < int(cons_.size()); ++o)
       if (std::find(all.begin(), all.end(), o) == all.end() && violation(o, z.data()) > 1e-9) return -1;

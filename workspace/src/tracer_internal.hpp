@@ -39,6 +39,7 @@ inline double seconds_since(Clock::time_point t0) { return std::chrono::duration
 using FoldEnd6 = FoldEndSystem<n>;
 
 using detail::Constraint;
+using detail::make_vertex;
 using detail::residual_of;
 
 inline std::vector<double> q_floor(int extra) { return detail::q_floor(n, extra); }
@@ -113,10 +114,6 @@ class Tracer : detail::TracerBase<n, Tracer> {
   std::vector<std::array<double, Q>> start_solutions();
   void extremal_search(int branch, const Qv& q0, int axis, double sign, std::vector<Extremal>& out,
                        std::vector<Seed>& seeds);
-  template <class Fam>
-  Stop follow(const Fam& fam, std::array<double, Fam::N> z, int axis, double p, P2 dir, int arc_id,
-                     int branch, const std::set<int>& leading, std::vector<Vertex>& out, int& end_point,
-                     std::vector<Seed>* seeds);
   void trace_arc_from(int branch, const std::vector<int>& lead, const std::array<double, Q + 1>& z, int axis,
                       double fixed, const std::string& start, bool both_ways, P2 dir, int from_end_point);
   // The leading constraint of an arc (-1: a singular curve).

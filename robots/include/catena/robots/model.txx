@@ -19,8 +19,10 @@
   EXTERN template void CdprModel::ik_residuals<T>(const T*, const T&, const T&, const T&, T*) const; \
   EXTERN template T CdprModel::limit_residual<T>(const Limit&, const T*) const;
 
-// The catalogue: the IK's double and interval evaluations, its Jacobians (Dual<double, 3n>,
-// 3n + 1, 3n + 2 for 6 cables, 3n for 8), the per-cable Hessian bounds (Dual<Dual<Interval, k>, k>).
+// The catalogue: double and Interval; the Jacobians in Dual<double, N> of the 6-cable IK and
+// border systems (N = 18, 19, 20), of the 8-cable IK (24), of parameter derivatives (1) and of a
+// cable's three unknowns (3); Dual<Interval, 20>; and the per-cable Hessian bounds'
+// Dual<Dual<Interval, k>, k>, k = 1..6. Chosen as the scalars instantiated in four or more files.
 #define CATENA_MODEL_CATALOGUE(EXTERN)                    \
   CATENA_MODEL_INSTANCES(EXTERN, double)                  \
   CATENA_MODEL_INSTANCES(EXTERN, Interval)                \
