@@ -21,6 +21,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(cmake/CatenaOptions.cmake)
 include(cmake/CatenaDependencies.cmake)
+include(cmake/CatenaPrecompile.cmake)
 
 # One library target per folder; each folder exposes include/catena/<folder>/.
 foreach(dir interval robots solvers report workspace verify pave certify)

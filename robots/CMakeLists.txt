@@ -23,3 +23,4 @@ target_link_libraries(catena_robots PUBLIC
   catena_sundials
 )
 target_compile_definitions(catena_robots PUBLIC CATENA_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+catena_precompile(catena_robots ${CATENA_PCH_MODEL})

@@ -18,3 +18,4 @@ add_library(catena::verify ALIAS catena_verify)
 target_include_directories(catena_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(catena_verify PUBLIC catena_flags catena::interval catena::solvers catena::robots
                       catena::report nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+catena_precompile(catena_verify ${CATENA_PCH_REPORT})

@@ -21,3 +21,4 @@ add_library(catena::workspace ALIAS catena_workspace)
 target_include_directories(catena_workspace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(catena_workspace PUBLIC catena_flags catena::interval catena::solvers catena::robots catena::report
                       nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+catena_precompile(catena_workspace ${CATENA_PCH_REPORT})

@@ -1,0 +1,24 @@
+# Precompiled headers. Eigen, the model's templates and the report's types are parsed once per
+# target instead of once per file: 2 to 3 s of each file that includes them (measured on
+# verify/src/whole.cpp, 4.5 s against 1.9 s). -DCATENA_PCH=OFF compiles without them; a file
+# must still include what it uses, the precompiled header only makes that cheaper.
+option(CATENA_PCH "Precompile the headers shared by a target's files" ON)
+
+# The headers of the model and of the tracer's report, on top of Eigen.
+set(CATENA_PCH_MODEL <Eigen/Dense> <catena/robots/model.hpp>)
+set(CATENA_PCH_REPORT ${CATENA_PCH_MODEL} <catena/report/report.hpp>)
+
+# catena_precompile(TARGET HEADERS...): TARGET's files see HEADERS precompiled.
+function(catena_precompile target)
+  if(CATENA_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+# catena_precompile_like(TARGET HOST): TARGET reuses HOST's precompiled header; both must be
+# compiled with the same options (GCC refuses a header built otherwise, -Winvalid-pch says so).
+function(catena_precompile_like target host)
+  if(CATENA_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${host})
+  endif()
+endfunction()
