@@ -15,6 +15,8 @@ add_library(catena_workspace STATIC
   src/redundant_tracer.cpp
   src/redundant_classify.cpp
   src/redundant_kkt.cpp
+  src/redundant_kkt_1.cpp
+  src/redundant_kkt_2.cpp
   src/redundant_crossings.cpp
 )
 add_library(catena::workspace ALIAS catena_workspace)
