@@ -106,6 +106,25 @@ double norm_inf_upper(const std::array<std::array<I, N>, M>& A) {
   return best;
 }
 
+// |A| r rounded up, for an interval matrix A (or one of magnitudes, doubles >= 0) and r >= 0. A
+// zero r_j leaves column j out: an unbounded A_ij times 0 counts 0, not NaN.
+template <class E, std::size_t M, std::size_t N>
+std::array<double, M> mag_times(const std::array<std::array<E, N>, M>& A, const std::array<double, N>& r) {
+  std::array<double, M> out{};
+  for (std::size_t i = 0; i < M; ++i) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < N; ++j) {
+      if (r[j] == 0.0) continue;
+      double a;
+      if constexpr (std::is_floating_point_v<E>) a = A[i][j];
+      else a = static_cast<double>(mag(A[i][j]));
+      s = rounding::add_up(s, rounding::mul_up(a, r[j]));
+    }
+    out[i] = s;
+  }
+  return out;
+}
+
 // An approximate inverse of a double matrix, or nothing when it is numerically singular.
 template <int N>
 std::optional<Eigen::Matrix<double, N, N>> approximate_inverse(const Eigen::Matrix<double, N, N>& A) {

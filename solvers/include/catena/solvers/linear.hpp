@@ -43,7 +43,7 @@ class IntervalLinear {
       for (int i = 0; i < N; ++i) v_[i] = std::max(w[i] / top, 1e-6);
     }
     // theta >= max_i (|G| v)_i / v_i, rounded up.
-    const std::array<double, N> Gv = mag_product(v_);
+    const std::array<double, N> Gv = mag_times(Gm_, v_);
     theta_ = 0.0;
     for (int i = 0; i < N; ++i) theta_ = std::max(theta_, rounding::div_up(Gv[i], v_[i]));
   }
@@ -81,16 +81,6 @@ class IntervalLinear {
   }
 
  private:
-  // |G| v, rounded up.
-  std::array<double, N> mag_product(const std::array<double, N>& v) const {
-    std::array<double, N> out{};
-    for (int i = 0; i < N; ++i) {
-      double s = 0.0;
-      for (int j = 0; j < N; ++j) s = rounding::add_up(s, rounding::mul_up(Gm_[i][j], v[j]));
-      out[i] = s;
-    }
-    return out;
-  }
   IMat<I, N, N> A_{};
   std::optional<Eigen::Matrix<double, N, N>> Y_;
   IMat<I, N, N> G_{};

@@ -50,19 +50,6 @@ inline const char* to_string(Outcome o) {
   return "?";
 }
 
-// Upper bound of |A| r, A an interval matrix, r >= 0.
-template <class I, std::size_t M, std::size_t N>
-std::array<double, M> mag_times(const std::array<std::array<I, N>, M>& A, const std::array<double, N>& r) {
-  std::array<double, M> out{};
-  for (std::size_t i = 0; i < M; ++i) {
-    double s = 0.0;
-    for (std::size_t j = 0; j < N; ++j)
-      if (r[j] != 0.0) s = rounding::add_up(s, rounding::mul_up(static_cast<double>(mag(A[i][j])), r[j]));
-    out[i] = s;
-  }
-  return out;
-}
-
 // c + [-r, r], outward.
 template <class I>
 I around(double c, double r) {
