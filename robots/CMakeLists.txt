@@ -9,6 +9,7 @@ add_library(catena_robots STATIC
   src/ik_enumeration.cpp
   src/force_bound.cpp
   src/request.cpp
+  src/model.cpp
   src/model_instances.cpp
 )
 add_library(catena::robots ALIAS catena_robots)

@@ -10,6 +10,13 @@
 
 namespace catena::workspace {
 
+Report::Report() = default;
+Report::Report(const Report&) = default;
+Report::Report(Report&&) noexcept = default;
+Report& Report::operator=(const Report&) = default;
+Report& Report::operator=(Report&&) noexcept = default;
+Report::~Report() = default;
+
 using nlohmann::json;
 
 // The JSON form of each part (nlohmann's to_json/from_json, found by argument-dependent lookup;

@@ -127,6 +127,14 @@ struct Report {
   std::map<std::string, double> timings;  // seconds per stage
   std::map<std::string, long> counts;
   std::vector<std::string> notes;  // what was approximated, undecided or not done
+
+  // Out of line (report.cpp): the members' copies and destructors are compiled once.
+  Report();
+  Report(const Report&);
+  Report(Report&&) noexcept;
+  Report& operator=(const Report&);
+  Report& operator=(Report&&) noexcept;
+  ~Report();
 };
 
 // The report as JSON text (schema "catena-workspace-report/1"). Throws std::runtime_error with a
