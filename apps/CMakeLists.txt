@@ -6,7 +6,7 @@ set(CATENA_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
 add_custom_target(catena_version BYPRODUCTS ${CATENA_VERSION_CPP}
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
           -DOUT=${CATENA_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/CatenaVersion.cmake)
-add_executable(catena main.cpp command.cpp output.cpp slice_args.cpp ${CATENA_COMMANDS} ${CATENA_VERSION_CPP})
+add_executable(catena main.cpp cli.cpp command.cpp output.cpp slice_args.cpp ${CATENA_COMMANDS} ${CATENA_VERSION_CPP})
 add_dependencies(catena catena_version)
 target_include_directories(catena PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(catena PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)  # the C API only

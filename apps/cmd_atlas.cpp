@@ -110,12 +110,12 @@ int run_atlas(const AtlasArgs& a) {
 
 const bool registered = catena::app::register_command(
     {"atlas", "many slices from a SPEC (robots, z, T, L_max, h, cables): alone or under mpirun, resumable",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto a = std::make_shared<AtlasArgs>();
-       sub.add_option("spec", a->spec, "SPEC.json (docs/atlas.md)")->required();
-       sub.add_option("-o,--output", a->dir, "folder of the atlas")->required();
-       sub.add_option("--threads", a->threads, "slices at a time when alone (0: every core)")->capture_default_str();
-       sub.add_flag("--retry-failed", a->retry_failed, "run again the slices an earlier run recorded as failed");
+       sub.option("spec", a->spec, "SPEC.json (docs/atlas.md)").required();
+       sub.option("-o,--output", a->dir, "folder of the atlas").required();
+       sub.option("--threads", a->threads, "slices at a time when alone (0: every core)").show_default();
+       sub.flag("--retry-failed", a->retry_failed, "run again the slices an earlier run recorded as failed");
        return [a] { return run_atlas(*a); };
      }});
 

@@ -61,12 +61,12 @@ int run_compare(const CompareArgs& a) {
 
 const bool registered = catena::app::register_command({
     "compare", "compare two workspace reports: matched arcs, Hausdorff distances, areas, counts",
-    [](CLI::App& sub) -> std::function<int()> {
+    [](catena::app::Options& sub) -> std::function<int()> {
       auto a = std::make_shared<CompareArgs>();
-      sub.add_option("A", a->a, "first report")->required();
-      sub.add_option("B", a->b, "second report")->required();
-      sub.add_option("-o,--output", a->output, "diff.json (written atomically)");
-      sub.add_option("--plot", a->plot, "overlay plot (.png, .svg or .pdf; matplotlib via /usr/bin/python3)");
+      sub.option("A", a->a, "first report").required();
+      sub.option("B", a->b, "second report").required();
+      sub.option("-o,--output", a->output, "diff.json (written atomically)");
+      sub.option("--plot", a->plot, "overlay plot (.png, .svg or .pdf; matplotlib via /usr/bin/python3)");
       return [a] { return run_compare(*a); };
     }});
 

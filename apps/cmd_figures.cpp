@@ -151,12 +151,12 @@ int run_figures(const FigArgs& a) {
 
 const bool registered = catena::app::register_command(
     {"figures", "the paper's figures (MARIONET-CRANE Fig. 1-6, COGIRO Fig. 7-9) into out/figures/, every certified trace verified, and the time per stage",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto a = std::make_shared<FigArgs>();
-       sub.add_flag("--paper", a->paper, "Fig. 1 to 9 of the paper");
-       sub.add_option("-o,--output", a->out, "folder")->capture_default_str();
-       sub.add_option("--threads", a->threads, "threads of verify (0: every core; the traces run on one thread)")
-           ->check(CLI::NonNegativeNumber);
+       sub.flag("--paper", a->paper, "Fig. 1 to 9 of the paper");
+       sub.option("-o,--output", a->out, "folder").show_default();
+       sub.option("--threads", a->threads, "threads of verify (0: every core; the traces run on one thread)")
+           .non_negative();
        return [a] { return run_figures(*a); };
      }});
 

@@ -298,16 +298,16 @@ int run_ik(const IkRequest& req) {
 
 const bool registered = catena::app::register_command(
     {"ik", "inverse kinematics of a robot at one pose (floating point)",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto req = std::make_shared<IkRequest>();
-       sub.add_option("robot", req->robot, "robot file (or the name of a shipped robot)")->required();
-       sub.add_option("--pose", req->pose, "x,y,z[,roll,pitch,yaw] in metres and degrees")->required();
-       sub.add_flag("--json", req->json, "one JSON object on stdout");
-       sub.add_flag("--all", req->all, "every IK solution, certified (6 cables)");
-       sub.add_option("--lmax", req->lmax, "with --all: largest unstrained cable length [m] (default 100)");
-       sub.add_option("--threads", req->threads, "with --all: threads (default 1)");
-       sub.add_option("--T", req->T, "tension limit [N]: --all bounds the solutions by it, n > 6 compares the margin to it (default: the robot file's)");
-       sub.add_option("--tension", req->tension,
+       sub.option("robot", req->robot, "robot file (or the name of a shipped robot)").required();
+       sub.option("--pose", req->pose, "x,y,z[,roll,pitch,yaw] in metres and degrees").required();
+       sub.flag("--json", req->json, "one JSON object on stdout");
+       sub.flag("--all", req->all, "every IK solution, certified (6 cables)");
+       sub.option("--lmax", req->lmax, "with --all: largest unstrained cable length [m] (default 100)");
+       sub.option("--threads", req->threads, "with --all: threads (default 1)");
+       sub.option("--T", req->T, "tension limit [N]: --all bounds the solutions by it, n > 6 compares the margin to it (default: the robot file's)");
+       sub.option("--tension", req->tension,
                       "more than 6 cables: the margin bounds the tension at B (default, the paper's) or A");
        return [req] { return run_ik(*req); };
      }});

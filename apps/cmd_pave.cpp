@@ -57,14 +57,14 @@ int run_pave(const PaveArgs& a) {
 
 const bool registered = catena::app::register_command(
     {"pave", "cut a slice's window into cells proven inside or outside the workspace, or undecided",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto a = std::make_shared<PaveArgs>();
-       sub.add_option("robot", a->robot, "robot file, or the name of a robot in robots/")->required();
+       sub.option("robot", a->robot, "robot file, or the name of a robot in robots/").required();
        catena::app::add_slice_options(sub, a->slice);
-       sub.add_option("--window", a->window, "x0,x1,y0,y1 [m] (default: derived, proven to contain the workspace)");
-       sub.add_option("--min-cell", a->min_cell, "cells are not split below this side [m]")->capture_default_str();
-       sub.add_option("--threads", a->threads, "threads")->capture_default_str();
-       sub.add_option("-o,--output", a->output, "paving (JSON)")->required();
+       sub.option("--window", a->window, "x0,x1,y0,y1 [m] (default: derived, proven to contain the workspace)");
+       sub.option("--min-cell", a->min_cell, "cells are not split below this side [m]").show_default();
+       sub.option("--threads", a->threads, "threads").show_default();
+       sub.option("-o,--output", a->output, "paving (JSON)").required();
        return [a] { return run_pave(*a); };
      }});
 

@@ -90,16 +90,16 @@ int run_plot_command(const PlotArgs& a) {
 
 const bool registered = catena::app::register_command(
     {"plot", "draw a workspace report (PNG, SVG or PDF) with scripts/plot_report.py",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto a = std::make_shared<PlotArgs>();
-       sub.add_option("report", a->report, "report written by catena trace")->required();
-       sub.add_option("-o,--output", a->output, "figure: .png, .svg or .pdf")->required();
-       sub.add_option("--title", a->title, "title");
-       sub.add_option("--compare", a->compare, "a second report drawn over the first");
-       sub.add_option("--zoom", a->zoom, "xmin,xmax,ymin,ymax");
-       sub.add_flag("--no-regions", a->no_regions, "arcs only");
-       sub.add_option("--probes", a->probes, "Fig. 3: H_j along the axes from crossing K");
-       sub.add_option("--paving", a->paving, "a paving of the same slice (catena pave): its cells under the arcs");
+       sub.option("report", a->report, "report written by catena trace").required();
+       sub.option("-o,--output", a->output, "figure: .png, .svg or .pdf").required();
+       sub.option("--title", a->title, "title");
+       sub.option("--compare", a->compare, "a second report drawn over the first");
+       sub.option("--zoom", a->zoom, "xmin,xmax,ymin,ymax");
+       sub.flag("--no-regions", a->no_regions, "arcs only");
+       sub.option("--probes", a->probes, "Fig. 3: H_j along the axes from crossing K");
+       sub.option("--paving", a->paving, "a paving of the same slice (catena pave): its cells under the arcs");
        return [a] { return run_plot_command(*a); };
      }});
 

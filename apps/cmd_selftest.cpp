@@ -29,6 +29,6 @@ int run_selftest() {
 
 const bool registered = catena::app::register_command(
     {"selftest", "rounding self-test and a short demo of the interval layer",
-     [](CLI::App&) -> std::function<int()> { return run_selftest; }});
+     [](catena::app::Options&) -> std::function<int()> { return run_selftest; }});
 
 }  // namespace

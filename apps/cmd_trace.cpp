@@ -79,16 +79,16 @@ int run_trace(const TraceArgs& a) {
 
 const bool registered = catena::app::register_command(
     {"trace", "trace the border of a horizontal slice of the workspace (certified by default)",
-     [](CLI::App& sub) -> std::function<int()> {
+     [](catena::app::Options& sub) -> std::function<int()> {
        auto a = std::make_shared<TraceArgs>();
-       sub.add_option("robot", a->robot, "robot file, or the name of a robot in robots/")->required();
+       sub.option("robot", a->robot, "robot file, or the name of a robot in robots/").required();
        catena::app::add_slice_options(sub, a->slice);
-       sub.add_flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
-       sub.add_option("--step", a->step, "largest step (--float: the step) [m]")->capture_default_str();
-       sub.add_option("--threads", a->threads, "threads")->capture_default_str();
-       sub.add_flag("--no-singular", a->no_singular, "do not trace singular curves");
-       sub.add_flag("--no-regions", a->no_regions, "do not build the regions");
-       sub.add_option("-o,--output", a->output, "report (JSON; the polylines go to the same name .csv)")->required();
+       sub.flag("--float", a->fixed_step, "fixed step, no Kantorovich certificate");
+       sub.option("--step", a->step, "largest step (--float: the step) [m]").show_default();
+       sub.option("--threads", a->threads, "threads").show_default();
+       sub.flag("--no-singular", a->no_singular, "do not trace singular curves");
+       sub.flag("--no-regions", a->no_regions, "do not build the regions");
+       sub.option("-o,--output", a->output, "report (JSON; the polylines go to the same name .csv)").required();
        return [a] { return run_trace(*a); };
      }});
 

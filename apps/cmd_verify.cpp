@@ -149,21 +149,21 @@ int run_verify(const VerifyArgs& a) {
 
 const bool registered = catena::app::register_command({
     "verify", "prove every item of a workspace report again, from the robot file alone",
-    [](CLI::App& sub) -> std::function<int()> {
+    [](catena::app::Options& sub) -> std::function<int()> {
       auto a = std::make_shared<VerifyArgs>();
-      sub.add_option("report", a->report, "report.json written by catena trace, or paving.json by catena pave")->required();
-      sub.add_option("-o,--output", a->output, "verified.json (written atomically)");
-      sub.add_option("--robot", a->robot, "robot file (default: robots/<name>.json of the report's robot)");
-      sub.add_option("--precision", a->precision, "53 (double intervals), 113 or 256 (MPFR bits)");
-      sub.add_option("--threads", a->threads, "OpenMP threads");
-      sub.add_option("--tolerance", a->tolerance, "box radius relative to each reported number (default 1e-9)");
-      sub.add_option("--max-tolerance", a->max_tolerance,
+      sub.option("report", a->report, "report.json written by catena trace, or paving.json by catena pave").required();
+      sub.option("-o,--output", a->output, "verified.json (written atomically)");
+      sub.option("--robot", a->robot, "robot file (default: robots/<name>.json of the report's robot)");
+      sub.option("--precision", a->precision, "53 (double intervals), 113 or 256 (MPFR bits)");
+      sub.option("--threads", a->threads, "OpenMP threads");
+      sub.option("--tolerance", a->tolerance, "box radius relative to each reported number (default 1e-9)");
+      sub.option("--max-tolerance", a->max_tolerance,
                      "a point refused at --tolerance is retried at 10x, 100x... up to this (default 1e-8)");
-      sub.add_option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
-      sub.add_option("--max-bisections", a->max_bisections, "bisections of a piece's parameter range before it is refused")->capture_default_str();
-      sub.add_flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");
-      sub.add_flag("--no-pieces", a->no_pieces, "verify vertices and points only (arcs then stay uncertified)");
-      sub.add_flag("--allow-uncertain", a->allow_uncertain, "exit 0 even when something is not certified");
+      sub.option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
+      sub.option("--max-bisections", a->max_bisections, "bisections of a piece's parameter range before it is refused").show_default();
+      sub.flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");
+      sub.flag("--no-pieces", a->no_pieces, "verify vertices and points only (arcs then stay uncertified)");
+      sub.flag("--allow-uncertain", a->allow_uncertain, "exit 0 even when something is not certified");
       return [a] { return run_verify(*a); };
     }});
 

@@ -2,11 +2,13 @@
 // output.hpp).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "options.hpp"
 
 namespace catena::app {
 
@@ -20,7 +22,7 @@ struct InputError : std::runtime_error {
 struct Command {
   std::string name;
   std::string help;
-  std::function<std::function<int()>(CLI::App& sub)> setup;
+  std::function<std::function<int()>(Options& sub)> setup;
 };
 
 // Called from a static initialiser in each cmd_*.cpp.

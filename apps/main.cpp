@@ -1,4 +1,5 @@
 // catena: certified cross-sections of the workspace of suspended CDPRs with sagging cables.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   for (const Command& c : sorted) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
     sub->fallthrough();
-    auto run = c.setup(*sub);
+    Options options(*sub);
+    auto run = c.setup(options);
     sub->callback([&action, run] { action = run; });
   }
   try {

@@ -7,17 +7,17 @@
 
 namespace catena::app {
 
-void add_slice_options(CLI::App& sub, SliceArgs& a) {
-  sub.add_option("--z", a.z, "altitude of the slice [m] (default: the robot file's)");
-  sub.add_option("--T", a.T, "tension limit [N] (default: the robot file's)");
-  sub.add_option("--start", a.start, "start pose x,y [m] (default: the robot file's)");
-  sub.add_option("--rpy", a.rpy, "platform orientation roll,pitch,yaw [deg] (default: the robot file's slice.rpy_deg)");
-  sub.add_option("--lmax", a.lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
-  sub.add_option("--hmin", a.hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
-  sub.add_flag("--no-lmax", a.no_lmax, "no length limit, whatever the robot file says");
-  sub.add_flag("--no-hmin", a.no_hmin, "no altitude limit, whatever the robot file says");
-  sub.add_flag("--ideal", a.ideal, "ideal (massless, inextensible) cables");
-  sub.add_flag("--exact-tension", a.exact, "bound the tension at the upper end A, not the paper's H_j");
+void add_slice_options(Options& sub, SliceArgs& a) {
+  sub.option("--z", a.z, "altitude of the slice [m] (default: the robot file's)");
+  sub.option("--T", a.T, "tension limit [N] (default: the robot file's)");
+  sub.option("--start", a.start, "start pose x,y [m] (default: the robot file's)");
+  sub.option("--rpy", a.rpy, "platform orientation roll,pitch,yaw [deg] (default: the robot file's slice.rpy_deg)");
+  sub.option("--lmax", a.lmax, "limit on the unstrained cable lengths [m] (default: the robot file's slice.L_max)");
+  sub.option("--hmin", a.hmin, "lowest admissible cable altitude [m] (default: the robot file's slice.h_min)");
+  sub.flag("--no-lmax", a.no_lmax, "no length limit, whatever the robot file says");
+  sub.flag("--no-hmin", a.no_hmin, "no altitude limit, whatever the robot file says");
+  sub.flag("--ideal", a.ideal, "ideal (massless, inextensible) cables");
+  sub.flag("--exact-tension", a.exact, "bound the tension at the upper end A, not the paper's H_j");
 }
 
 template <std::size_t K>

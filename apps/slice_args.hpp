@@ -2,12 +2,13 @@
 // `catena trace` and `catena pave` both take them, and their conversion to a TraceRequest.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
 #include "catena/workspace/trace_request.hpp"
+#include "options.hpp"
 
 namespace catena::app {
 
@@ -18,7 +19,7 @@ struct SliceArgs {
   bool ideal = false, exact = false, no_lmax = false, no_hmin = false;
 };
 
-void add_slice_options(CLI::App& sub, SliceArgs& a);
+void add_slice_options(Options& sub, SliceArgs& a);
 
 // The request of these options; InputError for a malformed --start or --rpy.
 workspace::TraceRequest slice_request(const SliceArgs& a);
