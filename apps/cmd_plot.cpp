@@ -42,7 +42,11 @@ static std::string quote(const std::string& s) {
 void run_plot(const std::vector<std::string>& args) {
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string cmd = python + " " + quote(plot_script().string());
-  for (const std::string& a : args) cmd += " " + quote(a);
+  // Two appends: " " + quote(a) here draws a false -Wrestrict from GCC 12 once inlined.
+  for (const std::string& a : args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
   if (std::system(cmd.c_str()) != 0) throw InputError("the plot script failed: " + cmd);
 }
 
