@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,11 @@ struct Command {
 // Called from a static initialiser in each cmd_*.cpp.
 bool register_command(Command c);
 const std::vector<Command>& commands();
+
+// Parses the command line into the commands() (cli.cpp). The given command's action is stored in
+// `action` and nullopt returned; otherwise the exit code: 0 after help, 2 after a parse error,
+// printed as "catena: error: <what>" on one line.
+std::optional<int> parse_command_line(int argc, char** argv, std::function<int()>& action);
 
 // Options every command has.
 struct Global {
