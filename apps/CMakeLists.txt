@@ -17,4 +17,5 @@ foreach(lib robots solvers report workspace verify pave certify)
   endif()
 endforeach()
 catena_precompile(catena ${CATENA_PCH_REPORT})
-set_source_files_properties(${CATENA_VERSION_CPP} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# Neither the generated version nor the parse of the command line (CLI11 alone) uses the model.
+set_source_files_properties(${CATENA_VERSION_CPP} cli.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
