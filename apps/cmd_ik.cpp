@@ -308,7 +308,7 @@ const bool registered = catena::app::register_command(
        sub.option("--threads", req->threads, "with --all: threads (default 1)");
        sub.option("--T", req->T, "tension limit [N]: --all bounds the solutions by it, n > 6 compares the margin to it (default: the robot file's)");
        sub.option("--tension", req->tension,
-                      "more than 6 cables: the margin bounds the tension at B (default, the paper's) or A");
+                  "more than 6 cables: the margin bounds the tension at B (default, the paper's) or A");
        return [req] { return run_ik(*req); };
      }});
 

@@ -158,7 +158,7 @@ const bool registered = catena::app::register_command({
       sub.option("--threads", a->threads, "OpenMP threads");
       sub.option("--tolerance", a->tolerance, "box radius relative to each reported number (default 1e-9)");
       sub.option("--max-tolerance", a->max_tolerance,
-                     "a point refused at --tolerance is retried at 10x, 100x... up to this (default 1e-8)");
+                 "a point refused at --tolerance is retried at 10x, 100x... up to this (default 1e-8)");
       sub.option("--max-hausdorff", a->max_hausdorff, "refuse pieces whose Hausdorff bound exceeds this [m]");
       sub.option("--max-bisections", a->max_bisections, "bisections of a piece's parameter range before it is refused").show_default();
       sub.flag("--hansen-sengupta", a->hansen_sengupta, "Hansen-Sengupta instead of Krawczyk for point items");

@@ -1,8 +1,10 @@
-# Precompiled headers. Eigen, the model's templates and the report's types are parsed once per
-# target instead of once per file: 2 to 3 s of each file that includes them (measured on
-# verify/src/whole.cpp, 4.5 s against 1.9 s). -DCATENA_PCH=OFF compiles without them; a file
-# must still include what it uses, the precompiled header only makes that cheaper.
-option(CATENA_PCH "Precompile the headers shared by a target's files" ON)
+# Precompiled headers, off by default. Eigen, the model's templates and the report's types are
+# then parsed once per target instead of once per file: 2 to 3 s less for a light file compiled
+# alone (verify/src/whole.cpp 4.5 s against 1.9 s), 9 s less for workspace/src/redundant_tracer.cpp.
+# But a fresh build of the catena command on 2 cores takes longer with them (8.9 min against
+# 8.0 min): each header costs about 15 s per target, and two heavy files compiled side by side
+# are slower with a header loaded. A file must include what it uses either way.
+option(CATENA_PCH "Precompile the headers shared by a target's files" OFF)
 
 # The headers of the model and of the tracer's report, on top of Eigen.
 set(CATENA_PCH_MODEL <Eigen/Dense> <catena/robots/model.hpp>)
