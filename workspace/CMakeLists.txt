@@ -13,6 +13,8 @@ add_library(catena_workspace STATIC
   src/trace_fold_ends.cpp
   src/trace_regions.cpp
   src/redundant_tracer.cpp
+  src/redundant_extremal.cpp
+  src/redundant_roles.cpp
   src/redundant_classify.cpp
   src/redundant_kkt.cpp
   src/redundant_kkt_1.cpp
