@@ -217,12 +217,12 @@ TEST(Atlas, AloneUnderMpiRerunAndResumeGiveTheSameAtlas) {
   }
 }
 
-// At step 0.01 m the z = 2 m trace takes a minute or more: far beyond the 2 s allowed, whatever the
-// machine; the z = 200 m slice is refused by the tracer at once.
+// COGIRO's z = 2 m slice takes about a minute to trace and verify on 2 cores (3 s and 50 s), a
+// hundred times the 0.5 s allowed; the z = 200 m slice is refused by the tracer in milliseconds.
 TEST(Atlas, SliceOverItsTimeoutIsRecordedAndRunAgain) {
   const Scratch s;
   const std::string spec =
-      write(s / "spec.json", R"({"robots": "marionet-crane", "z": [2, 200], "step": 0.01, "timeout": 2})");
+      write(s / "spec.json", R"({"robots": "cogiro-calibrated", "z": [2, 200], "timeout": 0.5})");
   const auto r = catena("atlas " + spec + " -o " + (s / "a").string());
   EXPECT_EQ(r.code, 1) << r.err;
   const json index = read_json(s / "a" / "index.json");
