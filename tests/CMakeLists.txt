@@ -1,10 +1,19 @@
 include(GoogleTest)
 
+# The suites test the libraries, which keep the build type's optimisation. The suites' own code
+# (fixtures, oracles, the solver templates a test instantiates) compiles at -O1 in a release
+# build: it halves the suites' compile time and leaves their run time about the same.
+set(CATENA_TEST_OPTIMIZE -O1 CACHE STRING "Optimisation of the test suites' own code in a release build")
+function(catena_test_optimize target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:${CATENA_TEST_OPTIMIZE}>)
+endfunction()
+
 # catena_test(NAME SOURCES... LIBS...): one GoogleTest executable, registered with ctest.
 function(catena_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE catena_flags ${T_LIBS} GTest::gtest GTest::gtest_main)
+  catena_test_optimize(${name})
   target_compile_definitions(${name} PRIVATE CATENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CATENA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # The suites on the model share one precompiled header (catena_test_pch below).
@@ -25,6 +34,7 @@ if(CATENA_PCH)
   target_link_libraries(catena_test_pch PRIVATE catena_flags catena::robots GTest::gtest GTest::gtest_main)
   target_compile_definitions(catena_test_pch PRIVATE CATENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      CATENA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catena_test_optimize(catena_test_pch)
   catena_precompile(catena_test_pch ${CATENA_PCH_MODEL} <gtest/gtest.h>)
 endif()
 
