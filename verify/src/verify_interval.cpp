@@ -1,5 +1,6 @@
 // The verifier in outward-rounded double intervals (precision 53).
 #include "run.hpp"
+#include "run_piece.hxx"
 
 namespace catena::verify::detail {
 

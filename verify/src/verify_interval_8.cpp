@@ -1,4 +1,5 @@
-// The verifier in outward-rounded double intervals, 8 cables (three leading cables per arc).
+// The verifier in outward-rounded double intervals, 8 cables (three leading cables per arc): the
+// passes and the point items; the pieces and border items are verify_interval_8_piece.cpp's.
 #include "run.hpp"
 
 namespace catena::verify::detail {

@@ -1,5 +1,6 @@
 // The verifier in MPFR intervals at the chosen precision (each OpenMP worker sets its own).
 #include "run.hpp"
+#include "run_piece.hxx"
 
 namespace catena::verify::detail {
 

@@ -1,4 +1,5 @@
-// The verifier in MPFR intervals, 8 cables.
+// The verifier in MPFR intervals, 8 cables: the passes and the point items; the
+// pieces and border items are verify_mpfr_8_piece.cpp's.
 #include "run.hpp"
 
 namespace catena::verify::detail {
