@@ -176,7 +176,7 @@ Robot robot_from_json(const json& doc, const std::filesystem::path& file) {
   if (int(doc["b"].size()) != n)
     rd.fail("b", "has " + std::to_string(doc["b"].size()) + " points, A has " + std::to_string(n));
   for (int i = 0; i < n; ++i) {
-    const std::string k = "[" + std::to_string(i) + "]";
+    const std::string k = '[' + std::to_string(i) + ']';
     r.A.push_back(rd.place(doc["A"][i], "A" + k, 3, unit));
     r.b.push_back(rd.place(doc["b"][i], "b" + k, 3, unit));
   }

@@ -270,7 +270,10 @@ void PieceTracer<n>::follow(const Start& s) {
         rep_.notes.push_back("stationary piece " + std::to_string(arc.id) + " meets the arc of cables " +
                              [&] {
                                std::string t;
-                               for (int m : more) t += (t.empty() ? "" : ",") + cable_name(m);
+                               for (int m : more) {
+                                 if (!t.empty()) t += ',';
+                                 t += cable_name(m);
+                               }
                                return t;
                              }() +
                              " at (" + std::to_string((*ue)[F::X]) + ", " + std::to_string((*ue)[F::Y]) +

@@ -273,8 +273,11 @@ class TracerBase {
   // The constraints `lead` as the progress messages name them: t3,l5 (tension of cable 3, ...).
   std::string leading_name(const std::vector<int>& lead) const {
     std::string s;
-    for (std::size_t j = 0; j < lead.size(); ++j)
-      s += (j ? "," : "") + std::string(1, to_string(cons_[lead[j]].lead.kind)[0]) + std::to_string(cons_[lead[j]].lead.cable);
+    for (std::size_t j = 0; j < lead.size(); ++j) {
+      if (j) s += ',';
+      s += to_string(cons_[lead[j]].lead.kind)[0];
+      s += std::to_string(cons_[lead[j]].lead.cable);
+    }
     return s;
   }
   // Whether (x, y) with solution q lies on an arc of `lead` already traced on the branch: within
