@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # The suites test the libraries, which keep the build type's optimisation. The suites' own code
 # (fixtures, oracles, the solver templates a test instantiates) compiles at -O1 in a release
-# build: it halves the suites' compile time and leaves their run time about the same.
+# build: it cuts the suites' compile time by a third and leaves their run time as it was.
 set(CATENA_TEST_OPTIMIZE -O1 CACHE STRING "Optimisation of the test suites' own code in a release build")
 function(catena_test_optimize target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:${CATENA_TEST_OPTIMIZE}>)

@@ -24,4 +24,5 @@ target_link_libraries(catena_verify PUBLIC catena_flags catena::interval catena:
 catena_precompile(catena_verify ${CATENA_PCH_REPORT})
 # The MPFR instantiations spend their run time in MPFR itself: at -O1 they compile in a quarter
 # less time and verify as fast.
-set_source_files_properties(src/verify_mpfr.cpp src/verify_mpfr_8.cpp src/verify_mpfr_8_piece.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+set_source_files_properties(src/verify_mpfr.cpp src/verify_mpfr_8.cpp src/verify_mpfr_8_piece.cpp
+                            PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
