@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
     o.precision = precision;
     o.threads = threads;
     o.pieces = pieces;
+    // A report traced here is the tracer's own pass: its pieces state no Hausdorff bound yet
+    // (catena trace states the proven ones), so they are not refused for it.
+    o.state_hausdorff = path.empty();
     const auto t0 = clock::now();
     const verify::VerificationResult r = verify::verify_report(rep, o);
     const double s = std::chrono::duration<double>(clock::now() - t0).count();
